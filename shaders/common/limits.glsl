@@ -1,0 +1,11 @@
+// Shared constants: every loop in shared code is bounded by one of these, and the CPU, the
+// GPU and the CLI's parameter checks all read them from here.
+
+// Layer counts of the linear searches (steep, pom): requests are clamped to [1, MAX_LAYERS].
+const int MAX_LAYERS = 256;
+// Tangent-plane iterations of parallax-slope: requests are clamped to [1, MAX_SLOPE_ITERATIONS].
+const int MAX_SLOPE_ITERATIONS = 32;
+// The smallest cosine between the view vector and the normal that techniques divide by: at
+// 0.06 degrees above the surface; below it (grazing, or a back-facing interpolated normal) the
+// view vector is bent up to this, so no offset is infinite.
+const float MIN_VIEW_COSINE = 0.001f;

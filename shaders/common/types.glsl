@@ -1,0 +1,33 @@
+// The types shared by all techniques: the inputs every technique reads, the result every
+// technique returns, and the inputs of shading. One struct each, so
+// the CPU renderer, the GPU glue and the tests pass exactly the same thing.
+//
+// Texture space (docs/conventions.md): x along +u, y along +v, z along the outward normal, all
+// in uv units. The coarse surface is the top of the shell (height D = 1); D = 0 lies
+// depth_scale below it. view_ts is the unit vector from the surface point towards the eye.
+
+struct TechniqueParams {
+    float depth_scale;  // shell depth, uv units
+    float lod;          // mip level of every fetch, from the base pixel's uv footprint
+    int min_layers;     // steep, pom: layers when looking straight down
+    int max_layers;     // steep, pom: layers at grazing angles
+    int iterations;     // parallax-slope: tangent-plane iterations
+};
+
+struct TraceResult {
+    vec2 uv;       // the uv whose texel is seen (unwrapped: may leave [0,1])
+    float height;  // D at the seen point; it lies (1 - height) * depth_scale below the top
+    int fetches;   // texture fetches spent finding it
+};
+
+// Blinn-Phong inputs (shading.glsl), all in texture space.
+struct ShadingInputs {
+    vec3 view_ts;         // unit, towards the eye
+    vec3 light_ts;        // unit, towards the light
+    vec3 light_radiance;  // linear RGB arriving at the point
+    vec3 ambient;         // linear RGB, multiplied by albedo
+    float specular;       // Blinn-Phong specular colour (grey)
+    float shininess;      // Blinn-Phong exponent
+    float depth_scale;    // uv units, for the bump normal
+    bool bump;            // false: the coarse normal (technique `none`)
+};

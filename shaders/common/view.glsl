@@ -1,0 +1,20 @@
+// View-vector helpers shared by the techniques.
+
+// The view vector with its cosine kept at or above MIN_VIEW_COSINE, renormalised.
+vec3 safe_view(vec3 view_ts) {
+    return normalize(vec3(view_ts.x, view_ts.y, max(view_ts.z, MIN_VIEW_COSINE)));
+}
+
+// The uv offset of the view ray from the top of the shell to its bottom (D from 1 to 0):
+// -v.xy / v.z * depth_scale. Marching techniques step along it.
+vec2 full_depth_offset(vec3 view, float depth_scale) {
+    return -vec2(view.x, view.y) / view.z * depth_scale;
+}
+
+TraceResult trace_result(vec2 uv, float height, int fetches) {
+    TraceResult r;
+    r.uv = uv;
+    r.height = height;
+    r.fetches = fetches;
+    return r;
+}

@@ -1,0 +1,32 @@
+// Layer count of the linear searches, interpolated by view angle (Tatarchuk 2006): min_layers
+// looking straight down, max_layers at grazing angles, where the ray crosses more texels.
+int layer_count(vec3 view, TechniqueParams p) {
+    int lo = clamp(p.min_layers, 1, MAX_LAYERS);
+    int hi = clamp(p.max_layers, lo, MAX_LAYERS);
+    return int(mix(float(hi), float(lo), clamp(view.z, 0.0f, 1.0f)) + 0.5f);
+}
+
+// `steep`: steep parallax mapping, McGuire & McGuire 2005. March the ray down through n equal
+// layers of height, from the top (D = 1) at uv, and stop at the first sample where the ray is
+// at or below the surface (layer height <= D). The answer is that sample: exact to within one
+// layer. The search always ends: at the bottom layer (height 0) every D >= 0 stops it.
+// Up to n + 1 fetches.
+TraceResult trace_steep(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+    int fetches = 0;
+    vec3 v = safe_view(view_ts);
+    int n = layer_count(v, p);
+    vec2 step_uv = full_depth_offset(v, p.depth_scale) / float(n);
+    float step_height = 1.0f / float(n);
+    vec2 uv_i = uv;
+    float layer = 1.0f;
+    float d = height_at(material, uv_i, p.lod, fetches);
+    for (int i = 0; i < MAX_LAYERS; ++i) {
+        if (i >= n || layer <= d) {
+            break;
+        }
+        uv_i += step_uv;
+        layer -= step_height;
+        d = height_at(material, uv_i, p.lod, fetches);
+    }
+    return trace_result(uv_i, d, fetches);
+}

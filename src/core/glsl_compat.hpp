@@ -1,0 +1,125 @@
+// The C++ side of the shared GLSL/C++ subset (DESIGN.md, "One source of truth per technique").
+// Shared files in shaders/ are included after this header, inside namespace parallax::shader.
+// It supplies what glm lacks of GLSL: samplers and the texture functions, by GL 4.5's rules
+// (section 8.14: texel centres at +0.5, wrap before filtering, lambda = log2(rho), trilinear
+// blend between floor(lambda) and floor(lambda) + 1), and the INOUT/OUT parameter qualifiers.
+//
+// Deliberately missing: texture(sampler, uv) with implicit derivatives. Shared code must pass
+// an explicit LOD or gradients (DESIGN.md), and leaving it out makes that a compile error here.
+#pragma once
+
+#include <cmath>
+
+#include "core/glm_config.hpp"
+#include "core/texture.hpp"
+
+// GLSL `inout T x` / `out T x`; the GLSL prelude (shaders/glsl/prelude.glsl) defines the same.
+#define INOUT(T) T&
+#define OUT(T) T&
+
+namespace parallax::shader {
+
+using namespace glm;
+
+// GLSL's sampler2D: a handle to a texture with its sampler state. Cheap to copy, as in GLSL.
+struct sampler2D {
+    const Texture2D* texture = nullptr;
+};
+
+namespace detail {
+
+inline int wrap_coordinate(int i, int size, Wrap wrap) {
+    if (wrap == Wrap::repeat) {
+        const int r = i % size;
+        return r < 0 ? r + size : r;
+    }
+    return i < 0 ? 0 : (i >= size ? size - 1 : i);
+}
+
+inline vec4 fetch(const TextureLevel& level, int x, int y, Wrap wrap) {
+    x = wrap_coordinate(x, level.width, wrap);
+    y = wrap_coordinate(y, level.height, wrap);
+    return level.texels[std::size_t(y) * level.width + x];
+}
+
+// GL 4.5 eq. 8.7-8.10: u' = u * width - 0.5; i0 = floor(u'), alpha = frac(u').
+inline vec4 sample_level(const Texture2D& t, int level_index, vec2 uv, Filter filter) {
+    const TextureLevel& level = t.levels[level_index];
+    const float x = uv.x * float(level.width);
+    const float y = uv.y * float(level.height);
+    if (filter == Filter::nearest) {
+        return fetch(level, int(std::floor(x)), int(std::floor(y)), t.wrap);
+    }
+    const float xs = x - 0.5f;
+    const float ys = y - 0.5f;
+    const float x0f = std::floor(xs);
+    const float y0f = std::floor(ys);
+    const float ax = xs - x0f;
+    const float ay = ys - y0f;
+    const int x0 = int(x0f);
+    const int y0 = int(y0f);
+    const vec4 bottom = mix(fetch(level, x0, y0, t.wrap), fetch(level, x0 + 1, y0, t.wrap), ax);
+    const vec4 top = mix(fetch(level, x0, y0 + 1, t.wrap), fetch(level, x0 + 1, y0 + 1, t.wrap), ax);
+    return mix(bottom, top, ay);
+}
+
+// A non-finite coordinate is sampled as 0: GL leaves it undefined, and we must never let a
+// NaN reach the integer conversion in sample_level.
+inline vec2 finite_or_zero(vec2 uv) {
+    return vec2(std::isfinite(uv.x) ? uv.x : 0.0f, std::isfinite(uv.y) ? uv.y : 0.0f);
+}
+
+}  // namespace detail
+
+// GL 4.5 section 8.14.1-8.14.3: lambda <= 0 magnifies from level 0; otherwise the mipmap
+// filter picks or blends levels floor(lambda) and floor(lambda) + 1, clamped to the chain.
+inline vec4 textureLod(sampler2D s, vec2 uv, float lod) {
+    const Texture2D& t = *s.texture;
+    uv = detail::finite_or_zero(uv);
+    const int last = int(t.levels.size()) - 1;
+    if (!(lod > 0.0f) || t.mip_filter == MipFilter::none || last == 0) {
+        return detail::sample_level(t, 0, uv, t.filter);
+    }
+    lod = std::fmin(lod, float(last));
+    if (t.mip_filter == MipFilter::nearest) {
+        // GL eq. 8.12: nearest level is ceil(lambda + 0.5) - 1.
+        const int level = int(std::ceil(lod + 0.5f)) - 1;
+        return detail::sample_level(t, level < 0 ? 0 : level, uv, t.filter);
+    }
+    const int level0 = int(std::floor(lod));
+    const int level1 = level0 < last ? level0 + 1 : last;
+    const float blend = lod - float(level0);
+    const vec4 a = detail::sample_level(t, level0, uv, t.filter);
+    if (blend == 0.0f) {
+        return a;
+    }
+    return mix(a, detail::sample_level(t, level1, uv, t.filter), blend);
+}
+
+// GL 4.5 eq. 8.3-8.6 (isotropic): rho = max(|d(uv*size)/dx|, |d(uv*size)/dy|), lambda = log2.
+inline vec4 textureGrad(sampler2D s, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
+    const TextureLevel& base = s.texture->levels[0];
+    const vec2 size(float(base.width), float(base.height));
+    const float rho = std::fmax(length(duv_dx * size), length(duv_dy * size));
+    return textureLod(s, uv, rho > 0.0f && std::isfinite(rho) ? std::log2(rho) : 0.0f);
+}
+
+inline ivec2 textureSize(sampler2D s, int lod) {
+    const TextureLevel& level = s.texture->levels[lod];
+    return ivec2(level.width, level.height);
+}
+
+// Out-of-range texel or level reads as zero (GL robust-access behaviour).
+inline vec4 texelFetch(sampler2D s, ivec2 texel, int lod) {
+    const Texture2D& t = *s.texture;
+    if (lod < 0 || lod >= int(t.levels.size())) {
+        return vec4(0.0f);
+    }
+    const TextureLevel& level = t.levels[lod];
+    if (texel.x < 0 || texel.y < 0 || texel.x >= level.width || texel.y >= level.height) {
+        return vec4(0.0f);
+    }
+    return level.texels[std::size_t(texel.y) * level.width + texel.x];
+}
+
+}  // namespace parallax::shader

@@ -1,0 +1,24 @@
+// Compiles every function of the shared GLSL/C++ subset as C++, in the order of
+// shaders/shared.list. GLSL has no way to mark a parameter unused, so that warning is off here.
+#include "core/shared_code.hpp"
+
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+
+namespace parallax::shader {
+
+#include "shared_functions.inc"
+
+TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+    switch (t) {
+        case Technique::none: return trace_none(material, uv, view_ts, p);
+        case Technique::bump: return trace_bump(material, uv, view_ts, p);
+        case Technique::parallax: return trace_parallax(material, uv, view_ts, p);
+        case Technique::parallax_limited: return trace_parallax_limited(material, uv, view_ts, p);
+        case Technique::parallax_slope: return trace_parallax_slope(material, uv, view_ts, p);
+        case Technique::steep: return trace_steep(material, uv, view_ts, p);
+        case Technique::pom: return trace_pom(material, uv, view_ts, p);
+    }
+    return trace_none(material, uv, view_ts, p);
+}
+
+}  // namespace parallax::shader

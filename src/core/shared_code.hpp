@@ -1,0 +1,20 @@
+// The shared GLSL/C++ technique code as C++ (DESIGN.md, "One source of truth per technique").
+// This header gives the constants and types of shaders/ (limits.glsl, types.glsl) and the entry
+// points C++ callers need; the functions themselves are compiled once, in shared_code.cpp.
+#pragma once
+
+#include "core/glsl_compat.hpp"
+#include "core/techniques.hpp"
+
+namespace parallax::shader {
+
+#include "shared_types.inc"
+
+// Runs technique `t`'s trace_<name> function from shaders/techniques/.
+TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p);
+
+// shaders/common/shading.glsl.
+vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s,
+                       INOUT(int) fetches);
+
+}  // namespace parallax::shader

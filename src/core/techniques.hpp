@@ -1,0 +1,32 @@
+// The closed set of techniques (DESIGN.md): an enum plus one table that gives every entry its
+// CLI name, GLSL function, data needs and documentation line, so CLI, shaders and reports
+// cannot drift apart.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace parallax {
+
+enum class Technique { none, bump, parallax, parallax_limited, parallax_slope, steep, pom };
+
+struct TechniqueInfo {
+    Technique id;
+    const char* name;           // CLI name, e.g. "parallax-limited"
+    const char* glsl_function;  // entry point in shaders/techniques/, e.g. "trace_pom"
+    const char* data;           // precomputed data it reads, e.g. "height"
+    const char* description;    // one line
+    const char* paper;          // citation
+    bool bump_normal;           // shading perturbs the normal from D_u, D_v (false for `none`)
+    bool moves_uv;              // the seen texel can differ from the one under the pixel
+};
+
+std::span<const TechniqueInfo> all_techniques();
+const TechniqueInfo& technique_info(Technique t);
+// Throws parallax::Error listing the valid names when `name` is none of them.
+Technique technique_from_name(std::string_view name);
+// "none, bump, parallax, ..." for error and help messages.
+std::string technique_names();
+
+}  // namespace parallax

@@ -1,0 +1,27 @@
+# One GoogleTest executable per *_test.cpp; the folder gives the CTest label, so a developer can
+# run a subset: ctest -L unit | technique | glsl | render | cli.
+include(GoogleTest)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+function(parallax_test_folder folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  foreach(source IN LISTS sources)
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE parallax_core GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      PARALLAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      PARALLAX_CLI="$<TARGET_FILE:parallax>"
+      GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
+    add_dependencies(${name} parallax)
+    parallax_warnings(${name})
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+parallax_test_folder(unit unit)
+parallax_test_folder(techniques technique)
+parallax_test_folder(glsl glsl)
+parallax_test_folder(render render)
+parallax_test_folder(cli cli)
