@@ -1,1 +1,3 @@
-
+add_executable(parallax_bench cpu_render_bench.cpp)
+target_link_libraries(parallax_bench PRIVATE parallax_core benchmark::benchmark)
+parallax_warnings(parallax_bench)

@@ -6,9 +6,13 @@ float height_at(sampler2D material, vec2 uv, float lod, INOUT(int) fetches) {
     return textureLod(material, uv, lod).a;
 }
 
-// The width of one texel at mip level `lod`, in uv units, per axis.
+// The width of one texel at mip level `lod`, in uv units, per axis. The level is kept in the
+// chain as textureLod keeps it: at most the last (1x1) level, and level 0 for lod <= 0 or NaN
+// (the comparison is false for NaN), so the width is never NaN and never far beyond the texture.
 vec2 texel_size_at(sampler2D material, float lod) {
-    return exp2(max(lod, 0.0f)) / vec2(textureSize(material, 0));
+    vec2 size = vec2(textureSize(material, 0));
+    float level = lod > 0.0f ? min(lod, log2(max(size.x, size.y))) : 0.0f;
+    return exp2(level) / size;
 }
 
 // (dD/du, dD/dv) by central differences one texel either side at the fetch's mip level: exact

@@ -13,7 +13,12 @@ vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s,
     // degrees avoids a hard terminator where bumps would otherwise catch grazing light.
     float horizon = clamp(s.light_ts.z * 10.0f, 0.0f, 1.0f);
     float n_dot_l = max(dot(n, s.light_ts), 0.0f);
-    vec3 h = normalize(s.light_ts + s.view_ts);
-    float spec = n_dot_l > 0.0f ? s.specular * pow(max(dot(n, h), 0.0f), s.shininess) : 0.0f;
+    // The half vector is undefined where the light is exactly opposite the view (their sum is
+    // zero: normalize would give NaN); there the specular term is 0.
+    vec3 h = s.light_ts + s.view_ts;
+    float h_length = length(h);
+    float spec = n_dot_l > 0.0f && h_length > 0.0f
+                     ? s.specular * pow(max(dot(n, h / h_length), 0.0f), s.shininess)
+                     : 0.0f;
     return s.ambient * albedo + horizon * s.light_radiance * (albedo * n_dot_l + vec3(spec));
 }

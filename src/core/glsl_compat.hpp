@@ -59,7 +59,8 @@ inline vec4 sample_level(const Texture2D& t, int level_index, vec2 uv, Filter fi
     const int x0 = int(x0f);
     const int y0 = int(y0f);
     const vec4 bottom = mix(fetch(level, x0, y0, t.wrap), fetch(level, x0 + 1, y0, t.wrap), ax);
-    const vec4 top = mix(fetch(level, x0, y0 + 1, t.wrap), fetch(level, x0 + 1, y0 + 1, t.wrap), ax);
+    const vec4 top =
+        mix(fetch(level, x0, y0 + 1, t.wrap), fetch(level, x0 + 1, y0 + 1, t.wrap), ax);
     return mix(bottom, top, ay);
 }
 

@@ -10,13 +10,20 @@ namespace parallax::shader {
 
 TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
     switch (t) {
-        case Technique::none: return trace_none(material, uv, view_ts, p);
-        case Technique::bump: return trace_bump(material, uv, view_ts, p);
-        case Technique::parallax: return trace_parallax(material, uv, view_ts, p);
-        case Technique::parallax_limited: return trace_parallax_limited(material, uv, view_ts, p);
-        case Technique::parallax_slope: return trace_parallax_slope(material, uv, view_ts, p);
-        case Technique::steep: return trace_steep(material, uv, view_ts, p);
-        case Technique::pom: return trace_pom(material, uv, view_ts, p);
+        case Technique::none:
+            return trace_none(material, uv, view_ts, p);
+        case Technique::bump:
+            return trace_bump(material, uv, view_ts, p);
+        case Technique::parallax:
+            return trace_parallax(material, uv, view_ts, p);
+        case Technique::parallax_limited:
+            return trace_parallax_limited(material, uv, view_ts, p);
+        case Technique::parallax_slope:
+            return trace_parallax_slope(material, uv, view_ts, p);
+        case Technique::steep:
+            return trace_steep(material, uv, view_ts, p);
+        case Technique::pom:
+            return trace_pom(material, uv, view_ts, p);
     }
     return trace_none(material, uv, view_ts, p);
 }

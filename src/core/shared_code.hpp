@@ -13,8 +13,10 @@ namespace parallax::shader {
 // Runs technique `t`'s trace_<name> function from shaders/techniques/.
 TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p);
 
+// shaders/common/footprint.glsl.
+float footprint_lod(vec2 texture_size, vec2 duv_dx, vec2 duv_dy);
+
 // shaders/common/shading.glsl.
-vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s,
-                       INOUT(int) fetches);
+vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s, INOUT(int) fetches);
 
 }  // namespace parallax::shader

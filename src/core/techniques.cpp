@@ -6,8 +6,8 @@ namespace parallax {
 namespace {
 
 constexpr TechniqueInfo kTechniques[] = {
-    {Technique::none, "none", "trace_none", "-", "plain texture mapping, coarse normal", "-",
-     false, false},
+    {Technique::none, "none", "trace_none", "-", "plain texture mapping, coarse normal", "-", false,
+     false},
     {Technique::bump, "bump", "trace_bump", "height",
      "bump mapping: lighting only, normal from D_u, D_v", "Blinn 1978", true, false},
     {Technique::parallax, "parallax", "trace_parallax", "height",
@@ -18,16 +18,17 @@ constexpr TechniqueInfo kTechniques[] = {
      "iterate: intersect the ray with the height field's tangent plane", "Premecz 2006", true,
      true},
     {Technique::steep, "steep", "trace_steep", "height",
-     "linear march through layers, first sample below the surface", "McGuire & McGuire 2005",
-     true, true},
-    {Technique::pom, "pom", "trace_pom", "height",
-     "linear march, layers by view angle, last segment intersected", "Tatarchuk 2006", true,
+     "linear march through layers, first sample below the surface", "McGuire & McGuire 2005", true,
      true},
+    {Technique::pom, "pom", "trace_pom", "height",
+     "linear march, layers by view angle, last segment intersected", "Tatarchuk 2006", true, true},
 };
 
 }  // namespace
 
-std::span<const TechniqueInfo> all_techniques() { return kTechniques; }
+std::span<const TechniqueInfo> all_techniques() {
+    return kTechniques;
+}
 
 const TechniqueInfo& technique_info(Technique t) {
     for (const TechniqueInfo& info : kTechniques) {
@@ -52,8 +53,8 @@ Technique technique_from_name(std::string_view name) {
             return info.id;
         }
     }
-    throw Error("unknown technique '" + std::string(name) + "' (expected one of: " +
-                technique_names() + ")");
+    throw Error("unknown technique '" + std::string(name) +
+                "' (expected one of: " + technique_names() + ")");
 }
 
 }  // namespace parallax

@@ -28,7 +28,9 @@ TextureLevel half_level(const TextureLevel& src) {
             const int y0 = src.height > 1 ? 2 * y : 0;
             const int x1 = src.width > 1 ? x0 + 1 : 0;
             const int y1 = src.height > 1 ? y0 + 1 : 0;
-            const auto at = [&](int sx, int sy) { return src.texels[std::size_t(sy) * src.width + sx]; };
+            const auto at = [&](int sx, int sy) {
+                return src.texels[std::size_t(sy) * src.width + sx];
+            };
             dst.texels[std::size_t(y) * dst.width + x] =
                 0.25f * (at(x0, y0) + at(x1, y0) + at(x0, y1) + at(x1, y1));
         }
@@ -41,8 +43,8 @@ TextureLevel half_level(const TextureLevel& src) {
 Texture2D make_texture(const ImageF& image, Wrap wrap, Filter filter, MipFilter mip_filter) {
     if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4) {
         throw Error("cannot make a texture from an image of " + std::to_string(image.width) + "x" +
-                    std::to_string(image.height) + " pixels and " +
-                    std::to_string(image.channels) + " channels (expected a non-empty image with 1 to 4 channels)");
+                    std::to_string(image.height) + " pixels and " + std::to_string(image.channels) +
+                    " channels (expected a non-empty image with 1 to 4 channels)");
     }
     Texture2D texture;
     texture.wrap = wrap;

@@ -1,0 +1,54 @@
+// The subcommands of the `parallax` CLI. Each registers its flags on the app and returns the
+// action to run once the command line is parsed.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+#include "core/scene.hpp"
+
+namespace parallax::cli {
+
+using Action = std::function<void()>;
+
+// Flags that describe a scene (shared by `render` and `gallery`), applied on top of the
+// defaults and of --scene FILE, in that order.
+struct SceneFlags {
+    std::string scene_file;
+    std::string material = "bricks";
+    std::string height_map;
+    bool depth_map = false;
+    int material_size = 512;
+    std::string technique = "pom";
+    std::string mesh = "plane";
+    int segments = 64;
+    float uv_tiling = 1.0f;
+    std::string size = "1280x720";
+    float depth_scale = 0.05f;
+    std::string camera = "30,35,3.2";
+    float fov = 40.0f;
+    std::string light;
+    int layers = 0;
+    int min_layers = 8;
+    int max_layers = 32;
+    int iterations = 4;
+
+    std::vector<CLI::Option*> options;  // to tell which flags were given
+
+    void add_to(CLI::App& app, bool with_technique);
+    SceneDescription describe() const;
+    // Input files named by these flags (so outputs can be checked not to overwrite them).
+    std::vector<std::string> input_files() const;
+};
+
+Action add_render_command(CLI::App& app);
+Action add_gallery_command(CLI::App& app);
+Action add_techniques_command(CLI::App& app);
+
+// Throws parallax::Error when `output` is one of `inputs`, lacks the extension, or its folder
+// is missing; `flag` names the flag in the message.
+void check_output_path(const std::string& output, const std::string& extension,
+                       const std::string& flag, const std::vector<std::string>& inputs);
+
+}  // namespace parallax::cli

@@ -1,0 +1,151 @@
+// `parallax gallery`: the same scene rendered with every technique (or a chosen few), one
+// PNG + EXR + sidecar each, and an index.html that shows them side by side with their cost.
+// The README's main job runs it on the built-in default material.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "cpu/cpu_renderer.hpp"
+#include "cpu/frame_io.hpp"
+
+namespace parallax::cli {
+
+namespace {
+
+struct GalleryFlags {
+    SceneFlags scene;
+    std::string out_dir = "out";
+    std::vector<std::string> techniques;
+};
+
+struct GalleryEntry {
+    const TechniqueInfo* technique;
+    std::string image;
+    FrameStats stats;
+};
+
+std::string html_escape(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '&':
+                out += "&amp;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
+        }
+    }
+    return out;
+}
+
+std::string gallery_html(const Scene& scene, const std::vector<GalleryEntry>& entries) {
+    const SceneDescription& d = scene.description;
+    std::ostringstream h;
+    h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+      << "<title>parallax gallery: " << html_escape(scene.material.name) << " on "
+      << html_escape(scene.mesh.name) << "</title>\n<style>\n"
+      << "body{font-family:system-ui,sans-serif;background:#16181d;color:#e6e6e6;margin:2em}\n"
+      << ".grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(420px,1fr));gap:1.2em}\n"
+      << "figure{margin:0;background:#21242b;padding:.6em;border-radius:6px}\n"
+      << "img{width:100%;display:block;image-rendering:auto}\n"
+      << "figcaption{font-size:.9em;margin-top:.4em}\n.cost{color:#9ab}\n"
+      << "</style></head><body>\n<h1>parallax gallery</h1>\n<p>" << html_escape(scene.material.name)
+      << " on " << html_escape(scene.mesh.name) << ", " << d.width << "&times;" << d.height
+      << ", camera yaw " << d.camera.yaw_deg << "&deg; pitch " << d.camera.pitch_deg
+      << "&deg; distance " << d.camera.distance << ", depth scale " << d.depth_scale
+      << " uv, layers " << d.min_layers << "&ndash;" << d.max_layers
+      << ". Every image comes with an AOV EXR and a JSON sidecar of the same name.</p>\n"
+      << "<div class=\"grid\">\n";
+    for (const GalleryEntry& e : entries) {
+        char cost[160];
+        std::snprintf(cost, sizeof cost,
+                      "%.1f fetches/pixel (max %d) + %.0f for shading, %.0f ms on the CPU",
+                      e.stats.mean_fetches, e.stats.max_fetches, e.stats.mean_shading_fetches,
+                      e.stats.wall_seconds * 1000.0);
+        h << "<figure><img src=\"" << html_escape(e.image) << "\" alt=\""
+          << html_escape(e.technique->name) << "\"><figcaption><b>"
+          << html_escape(e.technique->name) << "</b> &mdash; "
+          << html_escape(e.technique->description) << " <i>(" << html_escape(e.technique->paper)
+          << ")</i><br><span class=\"cost\">" << cost << "</span></figcaption></figure>\n";
+    }
+    h << "</div>\n</body></html>\n";
+    return h.str();
+}
+
+}  // namespace
+
+Action add_gallery_command(CLI::App& app) {
+    auto flags = std::make_shared<GalleryFlags>();
+    CLI::App* gallery = app.add_subcommand(
+        "gallery",
+        "Render one scene with every technique into a folder, with an index.html "
+        "that shows them side by side");
+    flags->scene.add_to(*gallery, false);
+    gallery->add_option("--out-dir", flags->out_dir, "Folder to write into (created if missing)")
+        ->capture_default_str();
+    gallery->add_option("--techniques", flags->techniques, "Techniques to render (default: all)")
+        ->delimiter(',');
+    return [flags] {
+        SceneDescription description = flags->scene.describe();
+        std::vector<const TechniqueInfo*> chosen;
+        if (flags->techniques.empty()) {
+            for (const TechniqueInfo& t : all_techniques())
+                chosen.push_back(&t);
+        } else {
+            for (const std::string& name : flags->techniques) {
+                chosen.push_back(&technique_info(technique_from_name(name)));
+            }
+        }
+        const std::filesystem::path dir(flags->out_dir);
+        const std::filesystem::path parent = dir.parent_path().empty() ? "." : dir.parent_path();
+        if (!std::filesystem::is_directory(parent)) {
+            throw Error("--out-dir: parent folder '" + parent.string() + "' does not exist");
+        }
+        std::filesystem::create_directories(dir);
+        const std::vector<std::string> inputs = flags->scene.input_files();
+
+        Scene scene = build_scene(description);
+        std::vector<GalleryEntry> entries;
+        for (std::size_t i = 0; i < chosen.size(); ++i) {
+            const TechniqueInfo& t = *chosen[i];
+            std::fprintf(stderr, "\r[%zu/%zu] %-20s", i + 1, chosen.size(), t.name);
+            std::fflush(stderr);
+            scene.description.technique = t.id;
+            const std::string stem = t.name;
+            FrameOutputs outputs{dir / (stem + ".png"), dir / (stem + ".exr"),
+                                 dir / (stem + ".json")};
+            for (const auto& path : {outputs.color, outputs.aov, outputs.sidecar}) {
+                check_output_path(path.string(), path.extension().string(), "--out-dir", inputs);
+            }
+            const Frame frame = render_cpu(scene);
+            write_frame(scene, frame, outputs);
+            entries.push_back({&t, outputs.color.filename().string(), frame.stats});
+        }
+        std::fprintf(stderr, "\r%-40s\r", "");
+        const std::string html = gallery_html(scene, entries);
+        const std::filesystem::path index = dir / "index.html";
+        write_file_atomically(index, [&](const std::filesystem::path& temporary) {
+            std::ofstream(temporary) << html;
+        });
+        for (const GalleryEntry& e : entries) {
+            std::printf("%-18s %7.1f fetches/pixel  %6.0f ms\n", e.technique->name,
+                        e.stats.mean_fetches, e.stats.wall_seconds * 1000.0);
+        }
+        std::printf("wrote %s\n", index.string().c_str());
+    };
+}
+
+}  // namespace parallax::cli

@@ -1,0 +1,78 @@
+// `parallax render`: one frame of one technique, written as PNG + AOV EXR + JSON sidecar.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "cpu/cpu_renderer.hpp"
+#include "cpu/frame_io.hpp"
+
+namespace parallax::cli {
+
+namespace {
+
+struct RenderFlags {
+    SceneFlags scene;
+    std::string out = "parallax.png";
+    std::string aov;
+    bool no_aov = false;
+    bool quiet = false;
+};
+
+std::filesystem::path with_extension(const std::string& path, const char* extension) {
+    return std::filesystem::path(path).replace_extension(extension);
+}
+
+}  // namespace
+
+Action add_render_command(CLI::App& app) {
+    auto flags = std::make_shared<RenderFlags>();
+    CLI::App* render =
+        app.add_subcommand("render",
+                           "Render one frame on the CPU: colour PNG, AOV EXR (u, v, depth, mask, "
+                           "fetches) and a JSON sidecar that reproduces it");
+    flags->scene.add_to(*render, true);
+    render->add_option("--out", flags->out, "Colour PNG; the sidecar is written beside it as .json")
+        ->capture_default_str();
+    render->add_option("--aov", flags->aov, "AOV EXR (default: --out with .exr)");
+    render->add_flag("--no-aov", flags->no_aov, "Do not write the AOV EXR");
+    render->add_flag("--quiet,-q", flags->quiet, "Print nothing on success");
+    return [flags] {
+        const SceneDescription description = flags->scene.describe();
+        const std::vector<std::string> inputs = flags->scene.input_files();
+        FrameOutputs outputs;
+        outputs.color = flags->out;
+        check_output_path(flags->out, ".png", "--out", inputs);
+        if (!flags->no_aov) {
+            outputs.aov = flags->aov.empty() ? with_extension(flags->out, ".exr")
+                                             : std::filesystem::path(flags->aov);
+            check_output_path(outputs.aov.string(), ".exr", "--aov", inputs);
+        }
+        outputs.sidecar = with_extension(flags->out, ".json");
+        check_output_path(outputs.sidecar.string(), ".json", "--out (sidecar)", inputs);
+
+        const Scene scene = build_scene(description);
+        const Frame frame = render_cpu(scene);
+        write_frame(scene, frame, outputs);
+        if (!flags->quiet) {
+            std::printf("%s: %s on %s, %dx%d, %.1f fetches/pixel (max %d), %.3f s -> %s\n",
+                        technique_info(description.technique).name, scene.material.name.c_str(),
+                        scene.mesh.name.c_str(), frame.width, frame.height,
+                        frame.stats.mean_fetches, frame.stats.max_fetches, frame.stats.wall_seconds,
+                        outputs.color.string().c_str());
+        }
+    };
+}
+
+Action add_techniques_command(CLI::App& app) {
+    CLI::App* list =
+        app.add_subcommand("techniques", "List the techniques: name, paper, data, idea");
+    (void)list;
+    return [] {
+        std::printf("%-18s %-24s %-16s %s\n", "name", "paper", "data", "idea");
+        for (const TechniqueInfo& t : all_techniques()) {
+            std::printf("%-18s %-24s %-16s %s\n", t.name, t.paper, t.data, t.description);
+        }
+    };
+}
+
+}  // namespace parallax::cli

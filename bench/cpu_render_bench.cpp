@@ -1,0 +1,54 @@
+// CPU renderer throughput per technique on the default 1280x720 scene (the defaults of
+// SceneDescription: bricks on the plane, POM 8-32 layers). Counters: megapixels per second of
+// the whole frame (Mpix/s) and of covered pixels only (covered_Mpix/s), and the mean technique
+// fetches per covered pixel. docs/performance.md records the numbers and the command.
+#include <benchmark/benchmark.h>
+
+#include "core/scene.hpp"
+#include "cpu/cpu_renderer.hpp"
+
+namespace {
+
+void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int layers) {
+    parallax::SceneDescription description;
+    description.technique = technique;
+    if (layers > 0) {
+        description.min_layers = description.max_layers = layers;
+    }
+    const parallax::Scene scene = parallax::build_scene(description);
+    parallax::FrameStats stats;
+    for (auto _ : state) {
+        const parallax::Frame frame = parallax::render_cpu(scene);
+        stats = frame.stats;
+        benchmark::DoNotOptimize(frame.color.samples.data());
+    }
+    const double pixels = double(description.width) * description.height;
+    state.counters["Mpix/s"] =
+        benchmark::Counter(pixels * 1e-6 * double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["covered_Mpix/s"] =
+        benchmark::Counter(double(stats.covered_pixels) * 1e-6 * double(state.iterations()),
+                           benchmark::Counter::kIsRate);
+    state.counters["fetches/px"] = stats.mean_fetches;
+}
+
+void register_all() {
+    for (const parallax::TechniqueInfo& t : parallax::all_techniques()) {
+        benchmark::RegisterBenchmark((std::string("cpu/") + t.name).c_str(), BM_RenderCpu, t.id, 0)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+    // The target case: POM with a fixed 32 layers.
+    benchmark::RegisterBenchmark("cpu/pom-32-layers", BM_RenderCpu, parallax::Technique::pom, 32)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    register_all();
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

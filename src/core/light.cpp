@@ -1,0 +1,76 @@
+#include "core/light.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parse.hpp"
+
+namespace parallax {
+namespace {
+
+[[noreturn]] void fail(std::string_view text, const char* what) {
+    throw Error(std::string("--light: ") + what +
+                " 'dir:x,y,z[,intensity]' or 'point:x,y,z[,intensity]', got '" + std::string(text) +
+                "'");
+}
+
+}  // namespace
+
+glm::vec3 direction_to_light(const Light& light, glm::vec3 point) {
+    if (light.kind == Light::Kind::directional) {
+        return glm::normalize(light.vector);
+    }
+    const glm::vec3 offset = light.vector - point;
+    const float d = glm::length(offset);
+    return d < kMinLightDistance ? glm::vec3(0.0f, 1.0f, 0.0f) : offset / d;
+}
+
+glm::vec3 radiance_at(const Light& light, glm::vec3 point) {
+    const glm::vec3 radiance = light.color * light.intensity;
+    if (light.kind == Light::Kind::directional) {
+        return radiance;
+    }
+    const float d = glm::max(glm::length(light.vector - point), kMinLightDistance);
+    return radiance / (d * d);
+}
+
+Light parse_light(std::string_view text) {
+    Light light;
+    std::string_view numbers;
+    if (text.starts_with("dir:")) {
+        light.kind = Light::Kind::directional;
+        numbers = text.substr(4);
+    } else if (text.starts_with("point:")) {
+        light.kind = Light::Kind::point;
+        numbers = text.substr(6);
+    } else {
+        fail(text, "expected");
+    }
+    const std::optional<std::vector<float>> values = try_parse_floats(numbers);
+    if (!values || (values->size() != 3 && values->size() != 4)) {
+        fail(text, "expected 3 or 4 numbers:");
+    }
+    const glm::vec3 vector((*values)[0], (*values)[1], (*values)[2]);
+    if (values->size() == 4) {
+        light.intensity = (*values)[3];
+    }
+    if (light.intensity < 0.0f) {
+        fail(text, "expected intensity >= 0 in");
+    }
+    if (light.kind == Light::Kind::directional) {
+        // length() of a tiny but nonzero vector can underflow to 0; max component guards that.
+        const float largest =
+            glm::max(glm::abs(vector.x), glm::max(glm::abs(vector.y), glm::abs(vector.z)));
+        if (largest == 0.0f) {
+            fail(text, "expected a nonzero direction in");
+        }
+        light.vector = glm::normalize(vector / largest);
+    } else {
+        light.vector = vector;
+    }
+    return light;
+}
+
+}  // namespace parallax

@@ -1,0 +1,34 @@
+// The one light of a scene: directional (the sun) or a point light, in linear RGB.
+#pragma once
+
+#include <string_view>
+
+#include "core/glm_config.hpp"
+
+namespace parallax {
+
+struct Light {
+    enum class Kind { directional, point };
+    Kind kind = Kind::directional;
+    // directional: unit direction from the surface TOWARDS the light; point: its position.
+    // The default comes from the upper front-left, so the default camera (front-right) sees
+    // the lit side with shadows falling to the right.
+    glm::vec3 vector = glm::normalize(glm::vec3(-0.5f, 1.0f, 0.6f));
+    glm::vec3 color{1.0f};  // linear RGB
+    // directional: radiance scale; point: radiant intensity, so radiance falls off as 1/d².
+    float intensity = 1.0f;
+};
+
+// A point light closer than this is treated as this far, so a surface point at the light's
+// position still gets finite radiance and a direction (+y there) instead of inf or NaN.
+inline constexpr float kMinLightDistance = 1e-4f;
+
+glm::vec3 direction_to_light(const Light& light, glm::vec3 point);  // unit
+glm::vec3 radiance_at(const Light& light, glm::vec3 point);         // linear RGB arriving there
+
+// --light "dir:x,y,z" (direction towards the light, normalized here; the zero vector is an
+// error) or "point:x,y,z" (position), each optionally followed by ",intensity" (>= 0).
+// Throws Error naming --light on anything else.
+Light parse_light(std::string_view text);
+
+}  // namespace parallax

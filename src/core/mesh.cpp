@@ -1,0 +1,60 @@
+#include "core/mesh.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/mesh_shapes.hpp"
+
+namespace parallax {
+namespace mesh_detail {
+
+Vertex make_vertex(const SurfacePoint& p) {
+    Vertex v;
+    v.position = p.position;
+    v.normal = p.normal;
+    v.tangent = glm::normalize(p.u_direction - p.normal * glm::dot(p.normal, p.u_direction));
+    v.bitangent_sign =
+        glm::dot(glm::cross(v.normal, v.tangent), p.v_direction) < 0.0f ? -1.0f : 1.0f;
+    v.uv = p.uv;
+    v.k1 = p.k_u;
+    v.k2 = p.k_v;
+    v.principal_dir1 = v.tangent;
+    v.uv_scale = std::sqrt(p.u_length * p.v_length);
+    return v;
+}
+
+}  // namespace mesh_detail
+
+std::vector<std::string> mesh_names() {
+    return {"plane", "cube", "sphere", "cylinder", "torus"};
+}
+
+Mesh make_mesh(std::string_view name, const MeshOptions& options) {
+    if (options.segments < kMinSegments || options.segments > kMaxSegments) {
+        throw Error("--segments: expected a whole number in [" + std::to_string(kMinSegments) +
+                    ", " + std::to_string(kMaxSegments) + "], got " +
+                    std::to_string(options.segments));
+    }
+    Mesh mesh;
+    if (name == "plane") {
+        mesh = mesh_detail::make_plane();
+    } else if (name == "cube") {
+        mesh = mesh_detail::make_cube();
+    } else if (name == "sphere") {
+        mesh = mesh_detail::make_sphere(options.segments);
+    } else if (name == "cylinder") {
+        mesh = mesh_detail::make_cylinder(options.segments);
+    } else if (name == "torus") {
+        mesh = mesh_detail::make_torus(options.segments);
+    } else {
+        std::string names;
+        for (const std::string& n : mesh_names()) {
+            names += (names.empty() ? "" : ", ") + n;
+        }
+        throw Error("unknown mesh '" + std::string(name) + "' (expected one of: " + names + ")");
+    }
+    mesh.name = std::string(name);
+    return mesh;
+}
+
+}  // namespace parallax

@@ -1,0 +1,80 @@
+// A scene: what to render (material, mesh, camera, light, technique and its parameters, image
+// size), first as a plain description that the CLI flags and the scene JSON file fill in and the
+// frame's sidecar records, then built into the data the renderers read.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/camera.hpp"
+#include "core/light.hpp"
+#include "core/material.hpp"
+#include "core/mesh.hpp"
+#include "core/procedural_materials.hpp"
+#include "core/shared_code.hpp"
+#include "core/techniques.hpp"
+#include "core/texture.hpp"
+
+namespace parallax {
+
+// Where the material comes from: a built-in procedural material, or files.
+struct MaterialSource {
+    std::string builtin = "bricks";  // used when `albedo` is empty
+    int builtin_size = 512;          // texels per side of a built-in material
+    std::string albedo;              // RGBA file (height in A), or albedo with `height`
+    std::string height;              // optional separate height file
+    bool height_is_depth = false;    // the height file stores depth: D = 1 - value
+};
+
+// Blinn-Phong constants (shaders/common/shading.glsl), linear RGB.
+struct ShadingSettings {
+    float ambient = 0.12f;
+    float specular = 0.25f;
+    float shininess = 48.0f;
+};
+
+struct SceneDescription {
+    MaterialSource material;
+    std::string mesh = "plane";
+    int mesh_segments = 64;
+    float uv_tiling = 1.0f;  // uv multiplier on top of the mesh's own tiling
+    OrbitCamera camera;
+    Light light;
+    Technique technique = Technique::pom;
+    float depth_scale = 0.05f;  // shell depth in uv units
+    int min_layers = 8;
+    int max_layers = 32;
+    int iterations = 4;
+    int width = 1280;
+    int height = 720;
+    ShadingSettings shading;
+};
+
+nlohmann::json scene_to_json(const SceneDescription& scene);
+// Reads the keys of scene_to_json (any subset; missing keys keep the values in `base`).
+// `source` names the file in error messages.
+SceneDescription scene_from_json(const nlohmann::json& json, const SceneDescription& base,
+                                 const std::string& source);
+SceneDescription load_scene_file(const std::filesystem::path& path, const SceneDescription& base);
+
+// Checks ranges (size, depth scale, layers, iterations, tiling), throwing parallax::Error
+// naming the flag and the accepted range.
+void validate(const SceneDescription& scene);
+
+// The built scene: the renderers read only this.
+struct Scene {
+    SceneDescription description;
+    Material material;
+    Texture2D texture;  // the material as a mip-mapped, repeat-wrapped, trilinear texture
+    Mesh mesh;
+    glm::mat3 uv_transform{1.0f};  // applied to mesh uv: uv' = (uv_transform * (uv, 1)).xy
+};
+
+Scene build_scene(const SceneDescription& description);
+
+// The shared-code parameter struct for this scene (lod is set per pixel by the renderer).
+shader::TechniqueParams technique_params(const SceneDescription& scene);
+
+}  // namespace parallax

@@ -1,0 +1,15 @@
+// The CPU reference renderer: tile-parallel rasterization of the coarse mesh, then, per
+// covered pixel, the shared technique code and the shared shading (the GLSL the GPU runs).
+#pragma once
+
+#include "core/scene.hpp"
+#include "cpu/frame.hpp"
+
+namespace parallax {
+
+// Linear RGB of pixels the mesh does not cover.
+inline constexpr float kBackground[3] = {0.018f, 0.020f, 0.026f};
+
+Frame render_cpu(const Scene& scene);
+
+}  // namespace parallax

@@ -1,0 +1,36 @@
+// A rendered frame: linear colour plus the AOVs every renderer writes (DESIGN.md, "Data flow"),
+// and the per-frame statistics its sidecar records.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/glm_config.hpp"
+#include "core/image.hpp"
+
+namespace parallax {
+
+struct FrameStats {
+    std::int64_t covered_pixels = 0;
+    double mean_fetches = 0.0;  // technique fetches per covered pixel (the search cost)
+    int max_fetches = 0;
+    double mean_shading_fetches = 0.0;  // shading's own fetches (albedo + bump gradient)
+    double wall_seconds = 0.0;
+};
+
+// All planes row-major, row 0 at the top of the image. Uncovered pixels hold zeros in every
+// AOV (mask = 0 tells them apart), so no AOV ever holds NaN or Inf.
+struct Frame {
+    int width = 0;
+    int height = 0;
+    ImageF color;                // 3 channels, linear RGB
+    std::vector<float> u, v;     // seen uv, unwrapped
+    std::vector<float> depth;    // eye distance to the seen point, world units
+    std::vector<float> mask;     // 1 where the mesh covers the pixel centre
+    std::vector<float> fetches;  // technique fetches spent at the pixel
+    FrameStats stats;
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+};
+
+}  // namespace parallax

@@ -1,0 +1,41 @@
+// Triangle setup of the CPU rasterizer: a world-space triangle with its per-vertex varyings,
+// clipped against the near plane in clip space, projected to the screen, back faces culled.
+#pragma once
+
+#include <vector>
+
+#include "core/glm_config.hpp"
+
+namespace parallax {
+
+// What the rasterizer interpolates (perspective-correct) across a triangle.
+struct Varyings {
+    glm::vec3 world_position;
+    glm::vec3 normal;
+    glm::vec3 tangent;
+    glm::vec2 uv;
+    float bitangent_sign = 1.0f;
+    float uv_scale = 1.0f;  // world length of one uv unit
+};
+
+Varyings mix(const Varyings& a, const Varyings& b, float t);
+// a * wa + b * wb + c * wc, for barycentric weights.
+Varyings blend(const Varyings& a, const Varyings& b, const Varyings& c, glm::vec3 weights);
+
+struct ScreenTriangle {
+    glm::vec2
+        screen[3];       // pixels, x right, y down; pixel (i, j) has its centre at (i + .5, j + .5)
+    float ndc_depth[3];  // z / w in [-1, 1]
+    float inv_w[3];      // 1 / w, for perspective-correct weights
+    Varyings varyings[3];
+    float inv_area2;      // 1 / (twice the signed screen area)
+    int source_triangle;  // index in the mesh
+};
+
+// Clips the triangle (clip-space positions) against the near plane z > -w, projects the pieces
+// (at most two) onto a width x height screen and keeps the front-facing ones (counter-clockwise
+// in normalised device coordinates), appending them to `out`.
+void setup_triangle(const glm::vec4 clip[3], const Varyings varyings[3], int width, int height,
+                    int source_triangle, std::vector<ScreenTriangle>& out);
+
+}  // namespace parallax

@@ -1,0 +1,63 @@
+// The whole renderer under stress: every built-in material x mesh x technique, at view
+// elevations from straight down to 0.5 degrees above the surface, with depth scale 0 and a
+// large one. No AOV may hold NaN or Inf, colours stay finite, and fetches stay within the
+// bound the shared loop limits imply.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/procedural_materials.hpp"
+#include "core/scene.hpp"
+#include "cpu/cpu_renderer.hpp"
+
+namespace parallax {
+namespace {
+
+bool all_finite(const std::vector<float>& values) {
+    return std::all_of(values.begin(), values.end(), [](float x) { return std::isfinite(x); });
+}
+
+TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
+    // The most any technique may fetch per pixel: pom/steep take MAX_LAYERS + 1;
+    // parallax-slope 1 + 5 per iteration.
+    const int bound = std::max(shader::MAX_LAYERS + 1, 1 + 5 * shader::MAX_SLOPE_ITERATIONS);
+    int frames = 0;
+    for (const std::string& material : builtin_material_names()) {
+        for (const std::string& mesh : mesh_names()) {
+            SceneDescription d;
+            d.material.builtin = material;
+            d.material.builtin_size = 64;
+            d.mesh = mesh;
+            d.mesh_segments = 16;
+            d.width = 40;
+            d.height = 24;
+            d.min_layers = 4;
+            d.max_layers = shader::MAX_LAYERS;
+            d.iterations = shader::MAX_SLOPE_ITERATIONS;
+            Scene scene = build_scene(d);
+            for (const TechniqueInfo& t : all_techniques()) {
+                for (const float pitch : {90.0f, 30.0f, 5.0f, 0.5f, -0.5f}) {
+                    for (const float depth : {0.0f, 0.05f, 2.0f}) {
+                        scene.description.technique = t.id;
+                        scene.description.camera.pitch_deg = pitch;
+                        scene.description.depth_scale = depth;
+                        const Frame f = render_cpu(scene);
+                        const std::string where = material + "/" + mesh + "/" + t.name + " pitch " +
+                                                  std::to_string(pitch) + " depth " +
+                                                  std::to_string(depth);
+                        ASSERT_TRUE(all_finite(f.color.samples)) << where;
+                        ASSERT_TRUE(all_finite(f.u) && all_finite(f.v)) << where;
+                        ASSERT_TRUE(all_finite(f.depth) && all_finite(f.mask)) << where;
+                        ASSERT_TRUE(all_finite(f.fetches)) << where;
+                        ASSERT_LE(f.stats.max_fetches, bound) << where;
+                        ++frames;
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(frames, 3 * 5 * 7 * 5 * 3);
+}
+
+}  // namespace
+}  // namespace parallax
