@@ -16,12 +16,12 @@ void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int la
         description.min_layers = description.max_layers = layers;
     }
     const parallax::Scene scene = parallax::build_scene(description);
-    parallax::FrameStats stats;
+    parallax::Frame frame;
     for (auto _ : state) {
-        const parallax::Frame frame = parallax::render_cpu(scene);
-        stats = frame.stats;
+        parallax::render_cpu(scene, frame);
         benchmark::DoNotOptimize(frame.color.samples.data());
     }
+    const parallax::FrameStats& stats = frame.stats;
     const double pixels = double(description.width) * description.height;
     state.counters["Mpix/s"] =
         benchmark::Counter(pixels * 1e-6 * double(state.iterations()), benchmark::Counter::kIsRate);

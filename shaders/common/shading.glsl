@@ -16,9 +16,8 @@ vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s,
     // The half vector is undefined where the light is exactly opposite the view (their sum is
     // zero: normalize would give NaN); there the specular term is 0.
     vec3 h = s.light_ts + s.view_ts;
-    float h_length = length(h);
-    float spec = n_dot_l > 0.0f && h_length > 0.0f
-                     ? s.specular * pow(max(dot(n, h / h_length), 0.0f), s.shininess)
+    float spec = n_dot_l > 0.0f && dot(h, h) > 0.0f
+                     ? s.specular * pow(max(dot(n, normalize(h)), 0.0f), s.shininess)
                      : 0.0f;
     return s.ambient * albedo + horizon * s.light_radiance * (albedo * n_dot_l + vec3(spec));
 }

@@ -47,8 +47,7 @@ void check_input_file(const std::filesystem::path& path) {
     }
     if (!std::filesystem::is_regular_file(status)) {
         throw Error("image file " + quoted(path) +
-                    " is not a regular file (expected a PNG or "
-                    "OpenEXR image)");
+                    " is not a regular file (expected a PNG or OpenEXR image)");
     }
 }
 
@@ -83,8 +82,7 @@ ImageFormat format_of(const std::filesystem::path& path, const std::vector<unsig
         throw Error("image file " + quoted(path) + " is empty (expected a PNG or OpenEXR image)");
     }
     throw Error("image file " + quoted(path) +
-                " is neither a PNG nor an OpenEXR image (its "
-                "first bytes match neither signature)");
+                " is neither a PNG nor an OpenEXR image (its first bytes match neither signature)");
 }
 
 // ---- PNG, reading -----------------------------------------------------------------------------
@@ -206,6 +204,13 @@ ImageF read_png(const std::filesystem::path& path, const std::vector<unsigned ch
     if (!read_png_layout(guard.png, guard.info, &layout)) {
         throw corrupt_png(path, state.message);
     }
+    // A header may claim up to 10^6 x 10^6 pixels (libpng's default limit); refuse to allocate
+    // for more samples than any image this project uses (2^30, 4 GiB as float).
+    if (std::uint64_t(layout.width) * layout.height * layout.channels > (std::uint64_t(1) << 30)) {
+        throw Error("image file " + quoted(path) + " is too large (" +
+                    std::to_string(layout.width) + "x" + std::to_string(layout.height) +
+                    " pixels)");
+    }
     std::vector<unsigned char> pixels(layout.row_bytes * layout.height);
     std::vector<png_bytep> rows(layout.height);
     for (png_uint_32 y = 0; y < layout.height; ++y) {
@@ -324,11 +329,16 @@ ExrSize exr_size(const std::filesystem::path& path, const Imf::Header& header) {
     if (width <= 0 || height <= 0) {
         throw Error("image file " + quoted(path) + " has zero width or height");
     }
+    // The same limit as for PNG: at most 2^30 float samples of 4 channels.
+    if (width * height > (std::int64_t(1) << 28)) {
+        throw Error("image file " + quoted(path) + " is too large (" + std::to_string(width) + "x" +
+                    std::to_string(height) + " pixels)");
+    }
     return {int(width), int(height)};
 }
 
-// Reads the named channels as float into one interleaved buffer (`stride` floats per pixel,
-// channel i at offset i). OpenEXR converts half and uint samples to float itself.
+// Reads the named channels as float into one interleaved buffer (names.size() floats per
+// pixel, channel i at offset i). OpenEXR converts half and uint samples to float itself.
 void read_exr_channels(const std::filesystem::path& path, Imf::InputFile& file, ExrSize size,
                        const std::vector<std::string>& names, float* data) {
     const Imath::Box2i window = file.header().dataWindow();
@@ -345,8 +355,7 @@ void read_exr_channels(const std::filesystem::path& path, Imf::InputFile& file, 
     }
     if (!file.isComplete()) {
         throw Error("image file " + quoted(path) +
-                    " is a truncated OpenEXR file (not every "
-                    "pixel is present)");
+                    " is a truncated OpenEXR file (not every pixel is present)");
     }
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
@@ -387,9 +396,7 @@ auto with_exr_file(const std::filesystem::path& path, Read read) {
         throw;
     } catch (const std::exception& e) {
         throw Error("image file " + quoted(path) +
-                    " is a corrupt or unreadable OpenEXR file "
-                    "(OpenEXR: " +
-                    e.what() + ")");
+                    " is a corrupt or unreadable OpenEXR file (OpenEXR: " + e.what() + ")");
     }
 }
 
@@ -434,9 +441,8 @@ void save_png(const std::filesystem::path& path, const ImageF& image, int bits) 
     if (image.width <= 0 || image.height <= 0 ||
         image.samples.size() != std::size_t(image.width) * image.height * image.channels) {
         throw Error("cannot write PNG file " + quoted(path) +
-                    " from an empty or inconsistent "
-                    "image (" +
-                    std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
+                    " from an empty or inconsistent image (" + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + ")");
     }
     write_file_atomically(path, [&](const std::filesystem::path& temporary) {
         write_png_file(path, temporary, image, bits);

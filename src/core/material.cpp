@@ -98,8 +98,7 @@ Material load_material(const std::filesystem::path& albedo,
         // Grey+alpha or RGBA: the alpha channel is the last one.
         if (albedo_image.channels != 2 && albedo_image.channels != 4) {
             throw Error("material file " + quoted(albedo) +
-                        " has no alpha channel to hold the "
-                        "height; pass --height-map FILE");
+                        " has no alpha channel to hold the height; pass --height-map FILE");
         }
         fill_height(material.rgba, albedo_image, albedo_image.channels - 1, height_is_depth,
                     albedo);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -103,19 +104,25 @@ PixelResult shade_pixel(const FrameConstants& c, const ScreenTriangle& t, int x,
     return {color, hit.uv, length(c.eye - f.world_position) + below, hit.fetches, shading_fetches};
 }
 
-void compute_stats(Frame& frame, const std::vector<int>& shading_fetches) {
+// An uncovered pixel: background colour, zero in every AOV.
+void write_background(Frame& frame, std::size_t i) {
+    std::copy(kBackground, kBackground + 3, &frame.color.samples[i * 3]);
+    frame.u[i] = frame.v[i] = frame.depth[i] = frame.mask[i] = frame.fetches[i] = 0.0f;
+}
+
+void compute_stats(Frame& frame, const std::vector<std::int64_t>& shading_fetches) {
     FrameStats& s = frame.stats;
     double fetch_sum = 0.0;
-    double shading_sum = 0.0;
     for (std::size_t i = 0; i < frame.mask.size(); ++i) {
         if (frame.mask[i] > 0.0f) {
             ++s.covered_pixels;
             fetch_sum += frame.fetches[i];
-            shading_sum += shading_fetches[i];
             s.max_fetches = std::max(s.max_fetches, int(frame.fetches[i]));
         }
     }
     if (s.covered_pixels > 0) {
+        const double shading_sum =
+            double(std::accumulate(shading_fetches.begin(), shading_fetches.end(), std::int64_t{0}));
         s.mean_fetches = fetch_sum / double(s.covered_pixels);
         s.mean_shading_fetches = shading_sum / double(s.covered_pixels);
     }
@@ -123,26 +130,24 @@ void compute_stats(Frame& frame, const std::vector<int>& shading_fetches) {
 
 }  // namespace
 
-Frame render_cpu(const Scene& scene) {
+void render_cpu(const Scene& scene, Frame& frame) {
     const auto start = std::chrono::steady_clock::now();
     const SceneDescription& d = scene.description;
-    Frame frame;
     frame.width = d.width;
     frame.height = d.height;
     frame.view = d.camera.view();
     frame.projection = d.camera.projection(float(d.width) / float(d.height));
+    frame.stats = FrameStats{};
+    // Sized only: every pixel is written below, covered or not, so a reused frame costs no
+    // clearing (at 1280x720 the planes are 34 MB, and zeroing them took half a frame's time).
     const std::size_t pixels = std::size_t(d.width) * d.height;
-    frame.color = ImageF(d.width, d.height, 3);
-    for (std::size_t i = 0; i < pixels; ++i) {
-        std::copy(kBackground, kBackground + 3, &frame.color.samples[i * 3]);
+    frame.color.width = d.width;
+    frame.color.height = d.height;
+    frame.color.channels = 3;
+    frame.color.samples.resize(pixels * 3);
+    for (std::vector<float>* plane : {&frame.u, &frame.v, &frame.depth, &frame.mask, &frame.fetches}) {
+        plane->resize(pixels);
     }
-    frame.u.assign(pixels, 0.0f);
-    frame.v.assign(pixels, 0.0f);
-    frame.depth.assign(pixels, 0.0f);
-    frame.mask.assign(pixels, 0.0f);
-    frame.fetches.assign(pixels, 0.0f);
-    std::vector<int> shading_fetches(pixels, 0);
-
     FrameConstants c;
     c.scene = &scene;
     c.material.texture = &scene.texture;
@@ -159,6 +164,7 @@ Frame render_cpu(const Scene& scene) {
         transform_mesh(scene, frame.projection * frame.view, d.width, d.height);
     const TileBins bins = bin_triangles(triangles, d.width, d.height);
     const int tile_count = bins.tiles_x * bins.tiles_y;
+    std::vector<std::int64_t> shading_fetches(tile_count, 0);  // per tile, summed after
     tbb::parallel_for(tbb::blocked_range<int>(0, tile_count),
                       [&](const tbb::blocked_range<int>& r) {
                           std::vector<int> visible;
@@ -169,27 +175,33 @@ Frame render_cpu(const Scene& scene) {
                               for (int y = rect.y0; y < rect.y1; ++y) {
                                   for (int x = rect.x0; x < rect.x1; ++x) {
                                       const int index = visible[(y - rect.y0) * w + (x - rect.x0)];
-                                      if (index < 0) {
-                                          continue;
-                                      }
-                                      const PixelResult p = shade_pixel(c, triangles[index], x, y);
-                                      const std::size_t i = std::size_t(y) * d.width + x;
-                                      frame.color.at(x, y, 0) = p.color.r;
-                                      frame.color.at(x, y, 1) = p.color.g;
-                                      frame.color.at(x, y, 2) = p.color.b;
-                                      frame.u[i] = p.uv.x;
-                                      frame.v[i] = p.uv.y;
-                                      frame.depth[i] = p.depth;
-                                      frame.mask[i] = 1.0f;
-                                      frame.fetches[i] = float(p.fetches);
-                                      shading_fetches[i] = p.shading_fetches;
-                                  }
-                              }
-                          }
-                      });
+                    const std::size_t i = std::size_t(y) * d.width + x;
+                    if (index < 0) {
+                        write_background(frame, i);
+                        continue;
+                    }
+                    const PixelResult p = shade_pixel(c, triangles[index], x, y);
+                    frame.color.samples[i * 3 + 0] = p.color.r;
+                    frame.color.samples[i * 3 + 1] = p.color.g;
+                    frame.color.samples[i * 3 + 2] = p.color.b;
+                    frame.u[i] = p.uv.x;
+                    frame.v[i] = p.uv.y;
+                    frame.depth[i] = p.depth;
+                    frame.mask[i] = 1.0f;
+                    frame.fetches[i] = float(p.fetches);
+                    shading_fetches[tile] += p.shading_fetches;
+                }
+            }
+        }
+    });
     compute_stats(frame, shading_fetches);
     frame.stats.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Frame render_cpu(const Scene& scene) {
+    Frame frame;
+    render_cpu(scene, frame);
     return frame;
 }
 

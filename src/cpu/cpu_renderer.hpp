@@ -11,5 +11,7 @@ namespace parallax {
 inline constexpr float kBackground[3] = {0.018f, 0.020f, 0.026f};
 
 Frame render_cpu(const Scene& scene);
+// The same into `frame`, reusing its buffers when the size is unchanged (benchmarks, viewers).
+void render_cpu(const Scene& scene, Frame& frame);
 
 }  // namespace parallax

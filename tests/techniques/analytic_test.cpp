@@ -202,6 +202,7 @@ TEST(Analytic, ConstantHeightSteepStopsAtTheFirstLayerBelow) {
         for (int n : {1, 4, 8, 13, 32, 64, 90}) {
             const double k = std::ceil((1.0 - kC) * n);
             ASSERT_GT(k - (1.0 - kC) * n, 0.03) << n;
+            ASSERT_LT(k - (1.0 - kC) * n, 0.97) << n;
             const TraceResult r =
                 trace(Technique::steep, sampler2D{&t}, uv0, view.v, params(s, n, n, 1));
             // uv accumulated over k <= 64 steps: about k ulps of 0.5, ~1e-3 texel.

@@ -153,73 +153,78 @@ bool finite(vec3 c) {
     return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
 }
 
+// Every request combination a technique reads: depth scales 0 to 10 and lods from -5 to NaN for
+// all; layer requests (0, 1, 256, 100000, negative, min > max) for steep and pom; iteration
+// requests (0, -5, 1, 1000) for parallax-slope.
+std::vector<TechniqueParams> requests(Technique t) {
+    const bool layered = t == Technique::steep || t == Technique::pom;
+    const bool iterated = t == Technique::parallax_slope;
+    std::vector<Layers> layers{{8, 32}};
+    if (layered) {
+        layers = {{0, 0},  {1, 1},       {256, 256},   {100000, 100000}, {-3, -3},
+                  {8, 32}, {-3, 100000}, {100000, -3}, {0, 256}};
+    }
+    std::vector<int> iterations{4};
+    if (iterated) {
+        iterations = {0, -5, 1, 1000};
+    }
+    std::vector<TechniqueParams> all;
+    for (float s : {0.0f, 1e-6f, 0.05f, 1.0f, 10.0f}) {
+        for (float lod : {-5.0f, 0.0f, 3.0f, 100.0f, kNaN}) {
+            for (const Layers& l : layers) {
+                for (int n : iterations) {
+                    TechniqueParams p;
+                    p.depth_scale = s;
+                    p.lod = lod;
+                    p.min_layers = l.min;
+                    p.max_layers = l.max;
+                    p.iterations = n;
+                    all.push_back(p);
+                }
+            }
+        }
+    }
+    return all;
+}
+
 TEST(Robustness, EveryTechniqueStaysFiniteBoundedAndInsideTheShell) {
     const std::vector<Field> all_fields = fields();
-    const float depth_scales[] = {0.0f, 1e-6f, 0.05f, 1.0f, 10.0f};
-    const Layers layer_requests[] = {{0, 0},           {1, 1},   {256, 256},
-                                     {100000, 100000}, {-3, -3}, {-3, 100000},
-                                     {100000, -3},     {8, 32},  {0, 256}};
-    const int iteration_requests[] = {0, -5, 1, 1000};
-    const float lods[] = {-5.0f, 0.0f, 3.0f, 100.0f, kNaN};
-    const vec2 uv0s[] = {vec2(0.5f, 0.5f), vec2(0.99f, 0.01f)};
     const std::vector<vec3> all_views = views();
+    const vec2 uv0s[] = {vec2(0.5f, 0.5f), vec2(0.99f, 0.01f)};
 
     Failures not_finite, outside_shell, out_of_range, too_many_fetches;
     long calls = 0;
-    int most_fetches[7] = {};
+    std::vector<int> most_fetches(all_techniques().size(), 0);
     for (const TechniqueInfo& info : all_techniques()) {
         const Technique t = info.id;
-        const bool layered = t == Technique::steep || t == Technique::pom;
-        const bool iterated = t == Technique::parallax_slope;
-        for (const Field& field : all_fields) {
-            for (vec3 v : all_views) {
-                for (float s : depth_scales) {
-                    for (const Layers& layers : layer_requests) {
-                        if (!layered && &layers != &layer_requests[0]) {
-                            continue;  // the others ignore layer requests
+        for (const TechniqueParams& p : requests(t)) {
+            for (const Field& field : all_fields) {
+                for (vec3 v : all_views) {
+                    for (vec2 uv0 : uv0s) {
+                        const TraceResult r = trace(t, sampler2D{&field.texture}, uv0, v, p);
+                        ++calls;
+                        most_fetches[int(t)] = std::max(most_fetches[int(t)], r.fetches);
+                        if (!std::isfinite(r.uv.x) || !std::isfinite(r.uv.y) ||
+                            !std::isfinite(r.height)) {
+                            not_finite.add(describe(t, field.name, v, p, r));
+                            continue;
                         }
-                        for (int iterations : iteration_requests) {
-                            if (!iterated && iterations != iteration_requests[0]) {
-                                continue;
-                            }
-                            for (float lod : lods) {
-                                for (vec2 uv0 : uv0s) {
-                                    TechniqueParams p;
-                                    p.depth_scale = s;
-                                    p.lod = lod;
-                                    p.min_layers = layers.min;
-                                    p.max_layers = layers.max;
-                                    p.iterations = iterations;
-                                    const TraceResult r =
-                                        trace(t, sampler2D{&field.texture}, uv0, v, p);
-                                    ++calls;
-                                    most_fetches[int(t)] =
-                                        std::max(most_fetches[int(t)], r.fetches);
-                                    if (!std::isfinite(r.uv.x) || !std::isfinite(r.uv.y) ||
-                                        !std::isfinite(r.height)) {
-                                        not_finite.add(describe(t, field.name, v, p, r));
-                                        continue;
-                                    }
-                                    // Float rounding: 1e-5 relative for one offset, plus
-                                    // up to MAX_LAYERS accumulated steps, each rounding uv
-                                    // by 1.2e-7 relative (4e-5 in all, with margin).
-                                    const double reach = shell_reach(v, s);
-                                    const double slack =
-                                        reach * 1e-5 + 4e-5 * (1 + length(uv0) + reach);
-                                    if (length(dvec2(r.uv) - dvec2(uv0)) > reach + slack) {
-                                        outside_shell.add(describe(t, field.name, v, p, r) +
-                                                          " reach " + std::to_string(reach));
-                                    }
-                                    // Heights are exact texel values or interpolations
-                                    // between layers; 1e-6 allows pom's layer accumulation.
-                                    if (r.height < -1e-6f || r.height > 1.0f + 1e-6f) {
-                                        out_of_range.add(describe(t, field.name, v, p, r));
-                                    }
-                                    if (r.fetches < 0 || r.fetches > fetch_bound(t, p)) {
-                                        too_many_fetches.add(describe(t, field.name, v, p, r));
-                                    }
-                                }
-                            }
+                        // Float rounding: 1e-5 relative for one offset, plus up to MAX_LAYERS
+                        // accumulated steps, each rounding uv by 1.2e-7 relative (4e-5 in all,
+                        // with margin).
+                        const double reach = shell_reach(v, p.depth_scale);
+                        const double slack = reach * 1e-5 + 4e-5 * (1 + length(uv0) + reach);
+                        if (length(dvec2(r.uv) - dvec2(uv0)) > reach + slack) {
+                            outside_shell.add(describe(t, field.name, v, p, r) + " reach " +
+                                              std::to_string(reach));
+                        }
+                        // Heights are texel values (in [0, 1] here) or heights between two
+                        // layers; 1e-6 allows pom's accumulated layer rounding.
+                        if (r.height < -1e-6f || r.height > 1.0f + 1e-6f) {
+                            out_of_range.add(describe(t, field.name, v, p, r));
+                        }
+                        if (r.fetches < 0 || r.fetches > fetch_bound(t, p)) {
+                            too_many_fetches.add(describe(t, field.name, v, p, r));
                         }
                     }
                 }

@@ -119,6 +119,13 @@ TEST(Material, GreyAlbedoIsReplicatedAndColourHeightUsesItsFirstChannel) {
     EXPECT_EQ(m.rgba.samples, (std::vector<float>{0.5f, 0.5f, 0.5f, 0.2f}));
 }
 
+TEST(Material, GreyAlphaFileHoldsGreyAlbedoAndHeight) {
+    testing::TempDir dir;
+    save_exr(dir / "m.exr", 1, 1, {{"Y", {0.5f}}, {"A", {0.25f}}});
+    const Material m = load_material(dir / "m.exr", std::nullopt, false);
+    EXPECT_EQ(m.rgba.samples, (std::vector<float>{0.5f, 0.5f, 0.5f, 0.25f}));
+}
+
 TEST(Material, SixteenBitHeightKeepsItsPrecision) {
     testing::TempDir dir;
     ImageF height(2, 1, 1);
