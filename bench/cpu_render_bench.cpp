@@ -9,9 +9,17 @@
 
 namespace {
 
-void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int layers) {
+// `stress`: the spikes material seen from 15 degrees above the plane, where every pixel
+// marches far (the grazing worst case), instead of the default scene.
+void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int layers,
+                  bool stress) {
     parallax::SceneDescription description;
     description.technique = technique;
+    if (stress) {
+        description.material.builtin = "spikes";
+        description.camera.pitch_deg = 15.0f;
+        description.camera.distance = 2.2f;
+    }
     if (layers > 0) {
         description.min_layers = description.max_layers = layers;
     }
@@ -33,12 +41,17 @@ void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int la
 
 void register_all() {
     for (const parallax::TechniqueInfo& t : parallax::all_techniques()) {
-        benchmark::RegisterBenchmark((std::string("cpu/") + t.name).c_str(), BM_RenderCpu, t.id, 0)
+        benchmark::RegisterBenchmark((std::string("cpu/") + t.name).c_str(), BM_RenderCpu, t.id, 0, false)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
     }
     // The target case: POM with a fixed 32 layers.
-    benchmark::RegisterBenchmark("cpu/pom-32-layers", BM_RenderCpu, parallax::Technique::pom, 32)
+    benchmark::RegisterBenchmark("cpu/pom-32-layers", BM_RenderCpu, parallax::Technique::pom, 32,
+                                 false)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("cpu/pom-32-layers/spikes-grazing", BM_RenderCpu,
+                                 parallax::Technique::pom, 32, true)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
 }

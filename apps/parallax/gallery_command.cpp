@@ -8,6 +8,8 @@
 
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
+#include "core/contact_sheet.hpp"
+#include "core/image_io.hpp"
 #include "core/error.hpp"
 #include "cpu/cpu_renderer.hpp"
 #include "cpu/frame_io.hpp"
@@ -26,6 +28,7 @@ struct GalleryEntry {
     const TechniqueInfo* technique;
     std::string image;
     FrameStats stats;
+    ImageF display;  // the PNG's pixels, for the contact sheet
 };
 
 std::string html_escape(const std::string& text) {
@@ -68,6 +71,7 @@ std::string gallery_html(const Scene& scene, const std::vector<GalleryEntry>& en
       << "&deg; distance " << d.camera.distance << ", depth scale " << d.depth_scale
       << " uv, layers " << d.min_layers << "&ndash;" << d.max_layers
       << ". Every image comes with an AOV EXR and a JSON sidecar of the same name.</p>\n"
+      << "<p>All in one picture: <a href=\"gallery.png\">gallery.png</a>.</p>\n"
       << "<div class=\"grid\">\n";
     for (const GalleryEntry& e : entries) {
         char cost[160];
@@ -132,9 +136,20 @@ Action add_gallery_command(CLI::App& app) {
             }
             const Frame frame = render_cpu(scene);
             write_frame(scene, frame, outputs);
-            entries.push_back({&t, outputs.color.filename().string(), frame.stats});
+            entries.push_back(
+                {&t, outputs.color.filename().string(), frame.stats, color_for_display(frame)});
         }
         std::fprintf(stderr, "\r%-40s\r", "");
+        std::vector<ContactSheetTile> tiles;
+        for (const GalleryEntry& e : entries) {
+            char caption[96];
+            std::snprintf(caption, sizeof caption, "%s  %.1f fetches/px", e.technique->name,
+                          e.stats.mean_fetches);
+            tiles.push_back({&e.display, caption});
+        }
+        const std::filesystem::path sheet = dir / "gallery.png";
+        check_output_path(sheet.string(), ".png", "--out-dir", inputs);
+        save_png(sheet, contact_sheet(tiles, std::min<int>(4, int(tiles.size()))), 8);
         const std::string html = gallery_html(scene, entries);
         const std::filesystem::path index = dir / "index.html";
         write_file_atomically(index, [&](const std::filesystem::path& temporary) {
@@ -144,7 +159,7 @@ Action add_gallery_command(CLI::App& app) {
             std::printf("%-18s %7.1f fetches/pixel  %6.0f ms\n", e.technique->name,
                         e.stats.mean_fetches, e.stats.wall_seconds * 1000.0);
         }
-        std::printf("wrote %s\n", index.string().c_str());
+        std::printf("wrote %s and %s\n", index.string().c_str(), sheet.string().c_str());
     };
 }
 

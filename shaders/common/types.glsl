@@ -16,7 +16,10 @@ struct TechniqueParams {
 
 struct TraceResult {
     vec2 uv;       // the uv whose texel is seen (unwrapped: may leave [0,1])
-    float height;  // D at the seen point; it lies (1 - height) * depth_scale below the top
+    float height;  // height of the seen point, in [0,1]: it lies (1 - height) * depth_scale
+                   // below the top. Every technique but parallax-limited puts it on the view
+                   // ray (uv = uv0 + (1 - height) * full_depth_offset), so the depth AOV is
+                   // the eye distance along the pixel's ray.
     int fetches;   // texture fetches spent finding it
 };
 

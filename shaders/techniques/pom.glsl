@@ -28,5 +28,5 @@ TraceResult trace_pom(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams
         uv_i += step_uv * back;
         return trace_result(uv_i, layer + step_height * (-back), fetches);
     }
-    return trace_result(uv_i, d, fetches);
+    return trace_result(uv_i, max(layer, 0.0f), fetches);
 }

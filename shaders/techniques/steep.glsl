@@ -9,7 +9,8 @@ int layer_count(vec3 view, TechniqueParams p) {
 // `steep`: steep parallax mapping, McGuire & McGuire 2005. March the ray down through n equal
 // layers of height, from the top (D = 1) at uv, and stop at the first sample where the ray is
 // at or below the surface (layer height <= D). The answer is that sample: exact to within one
-// layer. The search always ends: at the bottom layer (height 0) every D >= 0 stops it.
+// layer. The search always ends: at the bottom layer (height 0) every D >= 0 stops it. The
+// seen point is the sample on the ray: its height is the layer's, not D there.
 // Up to n + 1 fetches.
 TraceResult trace_steep(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
     int fetches = 0;
@@ -28,5 +29,5 @@ TraceResult trace_steep(sampler2D material, vec2 uv, vec3 view_ts, TechniquePara
         layer -= step_height;
         d = height_at(material, uv_i, p.lod, fetches);
     }
-    return trace_result(uv_i, d, fetches);
+    return trace_result(uv_i, max(layer, 0.0f), fetches);
 }

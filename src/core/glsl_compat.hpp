@@ -42,11 +42,21 @@ inline vec4 fetch(const TextureLevel& level, int x, int y, Wrap wrap) {
     return level.texels[std::size_t(y) * level.width + x];
 }
 
+// Brings a coordinate into a range where the texel index fits an int: repeat wraps whole
+// periods off (the texture is periodic, so the sample is the same), clamp-to-edge reads the
+// edge texel anywhere beyond [-1, 2].
+inline float bounded_coordinate(float u, Wrap wrap) {
+    if (wrap == Wrap::repeat) {
+        return u - std::floor(u);
+    }
+    return std::fmin(std::fmax(u, -1.0f), 2.0f);
+}
+
 // GL 4.5 eq. 8.7-8.10: u' = u * width - 0.5; i0 = floor(u'), alpha = frac(u').
 inline vec4 sample_level(const Texture2D& t, int level_index, vec2 uv, Filter filter) {
     const TextureLevel& level = t.levels[level_index];
-    const float x = uv.x * float(level.width);
-    const float y = uv.y * float(level.height);
+    const float x = bounded_coordinate(uv.x, t.wrap) * float(level.width);
+    const float y = bounded_coordinate(uv.y, t.wrap) * float(level.height);
     if (filter == Filter::nearest) {
         return fetch(level, int(std::floor(x)), int(std::floor(y)), t.wrap);
     }
@@ -56,11 +66,16 @@ inline vec4 sample_level(const Texture2D& t, int level_index, vec2 uv, Filter fi
     const float y0f = std::floor(ys);
     const float ax = xs - x0f;
     const float ay = ys - y0f;
-    const int x0 = int(x0f);
-    const int y0 = int(y0f);
-    const vec4 bottom = mix(fetch(level, x0, y0, t.wrap), fetch(level, x0 + 1, y0, t.wrap), ax);
-    const vec4 top =
-        mix(fetch(level, x0, y0 + 1, t.wrap), fetch(level, x0 + 1, y0 + 1, t.wrap), ax);
+    // The four texels' wrapped indices, each computed once (this is the renderer's inner loop).
+    const int x0 = wrap_coordinate(int(x0f), level.width, t.wrap);
+    const int x1 = wrap_coordinate(int(x0f) + 1, level.width, t.wrap);
+    const vec4* row0 = &level.texels[std::size_t(wrap_coordinate(int(y0f), level.height, t.wrap)) *
+                                     level.width];
+    const vec4* row1 =
+        &level.texels[std::size_t(wrap_coordinate(int(y0f) + 1, level.height, t.wrap)) *
+                      level.width];
+    const vec4 bottom = mix(row0[x0], row0[x1], ax);
+    const vec4 top = mix(row1[x0], row1[x1], ax);
     return mix(bottom, top, ay);
 }
 

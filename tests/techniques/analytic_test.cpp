@@ -211,7 +211,9 @@ TEST(Analytic, ConstantHeightSteepStopsAtTheFirstLayerBelow) {
             const double error = texels_between(r.uv, dvec2(uv0) + (1.0 - kC) * f);
             EXPECT_LE(error, texels(f) / n + 2e-3) << "one-layer bound, n " << n;
             EXPECT_EQ(r.fetches, int(k) + 1) << "n " << n;
-            EXPECT_NEAR(r.height, kC, 1e-6);  // steep returns the sampled D
+            // steep returns the ray's height at its sample, layer k: 1 - k / n, to the float
+            // rounding of k subtractions of 1 / n.
+            EXPECT_NEAR(r.height, 1.0 - k / n, 1e-5);
         }
     }
 }
@@ -452,7 +454,7 @@ TEST(Analytic, SineBumpParallaxSlopeConvergesAtModerateAngles) {
     EXPECT_LT(previous, 0.01);
 }
 
-TEST(Analytic, ReturnedHeightsAreInRangeAndPomMatchesTheField) {
+TEST(Analytic, ReturnedPointsLieOnTheRayAndPomMatchesTheField) {
     struct Field {
         const char* name;
         Texture2D texture;
@@ -475,22 +477,22 @@ TEST(Analytic, ReturnedHeightsAreInRangeAndPomMatchesTheField) {
                     trace(tech, sampler2D{&f.texture}, uv0, view.v, params(f.s, 64, 64, 4));
                 EXPECT_GE(r.height, 0.0f) << f.name << " " << technique_info(tech).name;
                 EXPECT_LE(r.height, 1.0f) << f.name << " " << technique_info(tech).name;
+                if (tech != Technique::parallax_limited) {
+                    // Every technique but parallax-limited returns a point on the view ray:
+                    // uv0 + (1 - height) F, to float rounding of up to 64 accumulated steps
+                    // (1e-3 texel).
+                    const dvec2 on_ray =
+                        dvec2(uv0) + (1.0 - double(r.height)) * full_offset(view.v, f.s);
+                    EXPECT_LT(texels_between(r.uv, on_ray), 2e-3)
+                        << f.name << " " << technique_info(tech).name;
+                }
                 if (tech == Technique::pom) {
                     const double e = std::abs(double(r.height) - field(f.texture, r.uv));
                     worst = std::max(worst, e);
                     EXPECT_LT(e, f.pom_tolerance) << f.name << " elevation " << view.elevation;
-                    // pom's uv lies on the ray at its height: uv0 + (1 - height) F, to float
-                    // rounding of 64 accumulated steps (1e-3 texel).
-                    const dvec2 on_ray =
-                        dvec2(uv0) + (1.0 - double(r.height)) * full_offset(view.v, f.s);
-                    EXPECT_LT(texels_between(r.uv, on_ray), 2e-3) << f.name;
                 } else if (tech == Technique::parallax || tech == Technique::parallax_limited) {
                     // One step assumes the height under the pixel and returns it.
                     EXPECT_NEAR(r.height, field(f.texture, uv0), 1e-6)
-                        << f.name << " " << technique_info(tech).name;
-                } else {
-                    // steep and parallax-slope return the sampled D at the returned uv itself.
-                    EXPECT_NEAR(r.height, field(f.texture, r.uv), 1e-6)
                         << f.name << " " << technique_info(tech).name;
                 }
             }
