@@ -11,8 +11,7 @@ namespace {
 
 // `stress`: the spikes material seen from 15 degrees above the plane, where every pixel
 // marches far (the grazing worst case), instead of the default scene.
-void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int layers,
-                  bool stress) {
+void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int layers, bool stress) {
     parallax::SceneDescription description;
     description.technique = technique;
     if (stress) {
@@ -41,7 +40,8 @@ void BM_RenderCpu(benchmark::State& state, parallax::Technique technique, int la
 
 void register_all() {
     for (const parallax::TechniqueInfo& t : parallax::all_techniques()) {
-        benchmark::RegisterBenchmark((std::string("cpu/") + t.name).c_str(), BM_RenderCpu, t.id, 0, false)
+        benchmark::RegisterBenchmark((std::string("cpu/") + t.name).c_str(), BM_RenderCpu, t.id, 0,
+                                     false)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
     }

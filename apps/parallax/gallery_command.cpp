@@ -9,8 +9,8 @@
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/contact_sheet.hpp"
-#include "core/image_io.hpp"
 #include "core/error.hpp"
+#include "core/image_io.hpp"
 #include "cpu/cpu_renderer.hpp"
 #include "cpu/frame_io.hpp"
 

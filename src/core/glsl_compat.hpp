@@ -69,8 +69,8 @@ inline vec4 sample_level(const Texture2D& t, int level_index, vec2 uv, Filter fi
     // The four texels' wrapped indices, each computed once (this is the renderer's inner loop).
     const int x0 = wrap_coordinate(int(x0f), level.width, t.wrap);
     const int x1 = wrap_coordinate(int(x0f) + 1, level.width, t.wrap);
-    const vec4* row0 = &level.texels[std::size_t(wrap_coordinate(int(y0f), level.height, t.wrap)) *
-                                     level.width];
+    const vec4* row0 =
+        &level.texels[std::size_t(wrap_coordinate(int(y0f), level.height, t.wrap)) * level.width];
     const vec4* row1 =
         &level.texels[std::size_t(wrap_coordinate(int(y0f) + 1, level.height, t.wrap)) *
                       level.width];
