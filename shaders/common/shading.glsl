@@ -19,5 +19,6 @@ vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s,
     float spec = n_dot_l > 0.0f && dot(h, h) > 0.0f
                      ? s.specular * pow(max(dot(n, normalize(h)), 0.0f), s.shininess)
                      : 0.0f;
-    return s.ambient * albedo + horizon * s.light_radiance * (albedo * n_dot_l + vec3(spec));
+    return s.ambient * albedo +
+           (horizon * s.light_visibility) * s.light_radiance * (albedo * n_dot_l + vec3(spec));
 }

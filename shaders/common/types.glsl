@@ -33,4 +33,5 @@ struct ShadingInputs {
     float shininess;      // Blinn-Phong exponent
     float depth_scale;    // uv units, for the bump normal
     bool bump;            // false: the coarse normal (technique `none`)
+    float light_visibility;  // 1: lit; 0: the seen point is in shadow (ambient only)
 };

@@ -2,6 +2,10 @@
 // shaders/shared.list. GLSL has no way to mark a parameter unused, so that warning is off here.
 #include "core/shared_code.hpp"
 
+#include <string>
+
+#include "core/error.hpp"
+
 #pragma GCC diagnostic ignored "-Wunused-parameter"
 
 namespace parallax::shader {
@@ -24,8 +28,11 @@ TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, Techni
             return trace_steep(material, uv, view_ts, p);
         case Technique::pom:
             return trace_pom(material, uv, view_ts, p);
+        case Technique::truth:
+            break;
     }
-    return trace_none(material, uv, view_ts, p);
+    throw Error(std::string("technique '") + technique_info(t).name +
+                "' has no shared shader code (truth is ray traced: see src/truth/)");
 }
 
 }  // namespace parallax::shader

@@ -6,28 +6,43 @@ namespace parallax {
 namespace {
 
 constexpr TechniqueInfo kTechniques[] = {
+    // id, name, GLSL function, data, idea, paper, bump normal, moves uv, shared shader
     {Technique::none, "none", "trace_none", "-", "plain texture mapping, coarse normal", "-", false,
-     false},
+     false, true},
     {Technique::bump, "bump", "trace_bump", "height",
-     "bump mapping: lighting only, normal from D_u, D_v", "Blinn 1978", true, false},
+     "bump mapping: lighting only, normal from D_u, D_v", "Blinn 1978", true, false, true},
     {Technique::parallax, "parallax", "trace_parallax", "height",
-     "one step: uv' = uv - (v.xy / v.z) (1 - D) s", "Kaneko et al. 2001", true, true},
+     "one step: uv' = uv - (v.xy / v.z) (1 - D) s", "Kaneko et al. 2001", true, true, true},
     {Technique::parallax_limited, "parallax-limited", "trace_parallax_limited", "height",
-     "offset limiting: uv' = uv - v.xy (1 - D) s", "Welsh 2004", true, true},
+     "offset limiting: uv' = uv - v.xy (1 - D) s", "Welsh 2004", true, true, true},
     {Technique::parallax_slope, "parallax-slope", "trace_parallax_slope", "height+gradient",
      "iterate: intersect the ray with the height field's tangent plane", "Premecz 2006", true,
-     true},
+     true, true},
     {Technique::steep, "steep", "trace_steep", "height",
      "linear march through layers, first sample below the surface", "McGuire & McGuire 2005", true,
-     true},
+     true, true},
     {Technique::pom, "pom", "trace_pom", "height",
-     "linear march, layers by view angle, last segment intersected", "Tatarchuk 2006", true, true},
+     "linear march, layers by view angle, last segment intersected", "Tatarchuk 2006", true, true,
+     true},
+    {Technique::truth, "truth", "-", "micro-mesh",
+     "the really displaced surface, ray traced with Embree: the oracle", "ground truth", true,
+     true, false},
 };
 
 }  // namespace
 
 std::span<const TechniqueInfo> all_techniques() {
     return kTechniques;
+}
+
+std::vector<TechniqueInfo> shader_techniques() {
+    std::vector<TechniqueInfo> shaders;
+    for (const TechniqueInfo& info : kTechniques) {
+        if (info.shared_shader) {
+            shaders.push_back(info);
+        }
+    }
+    return shaders;
 }
 
 const TechniqueInfo& technique_info(Technique t) {

@@ -6,10 +6,11 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace parallax {
 
-enum class Technique { none, bump, parallax, parallax_limited, parallax_slope, steep, pom };
+enum class Technique { none, bump, parallax, parallax_limited, parallax_slope, steep, pom, truth };
 
 struct TechniqueInfo {
     Technique id;
@@ -20,9 +21,12 @@ struct TechniqueInfo {
     const char* paper;          // citation
     bool bump_normal;           // shading perturbs the normal from D_u, D_v (false for `none`)
     bool moves_uv;              // the seen texel can differ from the one under the pixel
+    bool shared_shader;         // written in shaders/ (false: `truth`, ray traced on the CPU)
 };
 
 std::span<const TechniqueInfo> all_techniques();
+// The techniques written in the shared GLSL/C++ code: all but `truth`.
+std::vector<TechniqueInfo> shader_techniques();
 const TechniqueInfo& technique_info(Technique t);
 // Throws parallax::Error listing the valid names when `name` is none of them.
 Technique technique_from_name(std::string_view name);

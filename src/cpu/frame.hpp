@@ -10,6 +10,8 @@
 
 namespace parallax {
 
+struct Scene;
+
 struct FrameStats {
     std::int64_t covered_pixels = 0;
     double mean_fetches = 0.0;  // technique fetches per covered pixel (the search cost)
@@ -28,9 +30,21 @@ struct Frame {
     std::vector<float> depth;    // eye distance to the seen point, world units
     std::vector<float> mask;     // 1 where the mesh covers the pixel centre
     std::vector<float> fetches;  // technique fetches spent at the pixel
+    std::vector<float> shadow;   // 1 where the seen point is in shadow (self-shadowing), else 0
     FrameStats stats;
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
 };
+
+// Sizes `frame` for the scene's image (reusing its buffers when the size is unchanged) and
+// sets its matrices; clears the stats. Pixels are left for the renderer to write, every one.
+void prepare_frame(Frame& frame, const Scene& scene);
+
+// An uncovered pixel: background colour, zero in every AOV.
+void write_background(Frame& frame, std::size_t pixel);
+
+// Covered pixels and mean/max technique fetches from the planes; `shading_fetches` is the
+// frame's total of shading fetches.
+void finish_stats(Frame& frame, std::int64_t shading_fetches);
 
 }  // namespace parallax

@@ -105,6 +105,7 @@ void main() {
     s.specular = 0.5f;
     s.shininess = 64.0f;
     s.depth_scale = p.depth_scale;
+    s.light_visibility = 1.0f;
     s.bump = )" +
            (info.bump_normal ? "true" : "false") +
            R"(;
@@ -129,7 +130,7 @@ TEST(GlslValidation, EveryTechniqueCompilesAsGlsl450AndToSpirv) {
     const testing::TempDir dir;
     const std::string shared = assemble_shared_glsl();
     ASSERT_EQ(shared.rfind("#version 450 core\n", 0), 0u) << "the version must come first";
-    for (const TechniqueInfo& info : all_techniques()) {
+    for (const TechniqueInfo& info : shader_techniques()) {
         const std::string source = shared + fragment_main(info);
         for (bool spirv : {false, true}) {
             const ProcessResult r = validate(dir, info.name, source, spirv);
@@ -216,7 +217,7 @@ TEST(GlslValidation, TechniqueFilesListAndRegistryAgree) {
     const std::vector<std::string> names = shared_shader_names();
     const std::set<std::string> listed(names.begin(), names.end());
     // Each registry entry's function is defined in exactly one listed techniques/ file.
-    std::vector<std::string> defined_in(all_techniques().size());
+    std::vector<std::string> defined_in(shader_techniques().size());
     std::set<std::string> technique_files;
     for (const auto& entry : fs::directory_iterator(kShaderDir / "techniques")) {
         if (entry.path().extension() != ".glsl") {
@@ -227,12 +228,12 @@ TEST(GlslValidation, TechniqueFilesListAndRegistryAgree) {
         EXPECT_TRUE(listed.count(name)) << name << " is not in shaders/shared.list";
         const std::string text = read_file(entry.path());
         int entries = 0;
-        for (std::size_t i = 0; i < all_techniques().size(); ++i) {
+        for (std::size_t i = 0; i < shader_techniques().size(); ++i) {
             const std::string definition =
-                std::string("TraceResult ") + all_techniques()[i].glsl_function + "(";
+                std::string("TraceResult ") + shader_techniques()[i].glsl_function + "(";
             if (text.find(definition) != std::string::npos) {
                 EXPECT_TRUE(defined_in[i].empty())
-                    << all_techniques()[i].glsl_function << " is defined in both " << defined_in[i]
+                    << shader_techniques()[i].glsl_function << " is defined in both " << defined_in[i]
                     << " and " << name;
                 defined_in[i] = name;
                 ++entries;
@@ -240,9 +241,9 @@ TEST(GlslValidation, TechniqueFilesListAndRegistryAgree) {
         }
         EXPECT_EQ(entries, 1) << name << " should define exactly one registry glsl_function";
     }
-    for (std::size_t i = 0; i < all_techniques().size(); ++i) {
+    for (std::size_t i = 0; i < shader_techniques().size(); ++i) {
         EXPECT_FALSE(defined_in[i].empty())
-            << all_techniques()[i].name << ": " << all_techniques()[i].glsl_function
+            << shader_techniques()[i].name << ": " << shader_techniques()[i].glsl_function
             << " is defined in no shaders/techniques/ file";
     }
     // And the list names no techniques/ file that is not on disk.
@@ -251,7 +252,7 @@ TEST(GlslValidation, TechniqueFilesListAndRegistryAgree) {
             EXPECT_TRUE(technique_files.count(name)) << name;
         }
     }
-    EXPECT_EQ(technique_files.size(), all_techniques().size());
+    EXPECT_EQ(technique_files.size(), shader_techniques().size());
 }
 
 }  // namespace

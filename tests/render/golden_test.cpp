@@ -63,7 +63,7 @@ TEST_P(Golden, DefaultSceneMatches) {
 
 std::vector<Technique> every_technique() {
     std::vector<Technique> all;
-    for (const TechniqueInfo& t : all_techniques())
+    for (const TechniqueInfo& t : shader_techniques())
         all.push_back(t.id);
     return all;
 }

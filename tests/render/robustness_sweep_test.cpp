@@ -35,7 +35,7 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
             d.max_layers = shader::MAX_LAYERS;
             d.iterations = shader::MAX_SLOPE_ITERATIONS;
             Scene scene = build_scene(d);
-            for (const TechniqueInfo& t : all_techniques()) {
+            for (const TechniqueInfo& t : shader_techniques()) {
                 for (const float pitch : {90.0f, 30.0f, 5.0f, 0.5f, -0.5f}) {
                     for (const float depth : {0.0f, 0.05f, 2.0f}) {
                         scene.description.technique = t.id;

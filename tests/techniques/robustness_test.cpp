@@ -117,6 +117,8 @@ int fetch_bound(Technique t, const TechniqueParams& p) {
             const int lo = std::clamp(p.min_layers, 1, MAX_LAYERS);
             return 1 + std::clamp(p.max_layers, lo, MAX_LAYERS);
         }
+        case Technique::truth:
+            break;  // not shared code: never traced here
     }
     return 0;
 }
@@ -194,8 +196,8 @@ TEST(Robustness, EveryTechniqueStaysFiniteBoundedAndInsideTheShell) {
 
     Failures not_finite, outside_shell, out_of_range, too_many_fetches;
     long calls = 0;
-    std::vector<int> most_fetches(all_techniques().size(), 0);
-    for (const TechniqueInfo& info : all_techniques()) {
+    std::vector<int> most_fetches(shader_techniques().size(), 0);
+    for (const TechniqueInfo& info : shader_techniques()) {
         const Technique t = info.id;
         for (const TechniqueParams& p : requests(t)) {
             for (const Field& field : all_fields) {
@@ -251,7 +253,7 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                            view_from_angles(0.5, 120.0)};
     Failures not_finite;
     Failures negative;
-    for (const TechniqueInfo& info : all_techniques()) {
+    for (const TechniqueInfo& info : shader_techniques()) {
         for (const Field& field : all_fields) {
             for (vec3 v : views()) {
                 for (float s : {0.0f, 1e-6f, 0.05f, 10.0f}) {
@@ -274,6 +276,7 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                             in.shininess = 64.0f;
                             in.depth_scale = s;
                             in.bump = info.bump_normal;
+                            in.light_visibility = 1.0f;
                             int fetches = r.fetches;
                             const vec3 c = shade_blinn_phong(sampler2D{&field.texture}, r.uv, p.lod,
                                                              in, fetches);

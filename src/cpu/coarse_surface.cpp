@@ -1,0 +1,106 @@
+#include "cpu/coarse_surface.hpp"
+
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace parallax {
+namespace {
+
+// Vertex stage: object-space mesh to screen triangles.
+std::vector<ScreenTriangle> transform_mesh(const Scene& scene, const glm::mat4& view_projection,
+                                           int width, int height) {
+    const Mesh& mesh = scene.mesh;
+    const glm::mat3 linear(mesh.model);
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
+    // One uv unit after the uv transform spans this much less world than before it.
+    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) /
+                            std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
+    std::vector<ScreenTriangle> triangles;
+    triangles.reserve(mesh.triangles.size());
+    for (int i = 0; i < int(mesh.triangles.size()); ++i) {
+        glm::vec4 clip[3];
+        Varyings varyings[3];
+        for (int k = 0; k < 3; ++k) {
+            const Vertex& v = mesh.vertices[mesh.triangles[i][k]];
+            const glm::vec4 world = mesh.model * glm::vec4(v.position, 1.0f);
+            clip[k] = view_projection * world;
+            varyings[k].world_position = glm::vec3(world);
+            varyings[k].normal = normal_matrix * v.normal;
+            varyings[k].tangent = linear * v.tangent;
+            varyings[k].uv = glm::vec2(scene.uv_transform * glm::vec3(v.uv, 1.0f));
+            varyings[k].bitangent_sign = v.bitangent_sign;
+            varyings[k].uv_scale = v.uv_scale * uv_factor;
+        }
+        setup_triangle(clip, varyings, width, height, i, triangles);
+    }
+    return triangles;
+}
+
+}  // namespace
+
+glm::vec3 to_tangent_space(const SurfaceFragment& f, glm::vec3 d) {
+    return glm::vec3(glm::dot(d, f.tangent), glm::dot(d, f.bitangent), glm::dot(d, f.normal));
+}
+
+CoarseSurface::CoarseSurface(const Scene& scene) : scene_(&scene) {
+    const SceneDescription& d = scene.description;
+    eye_ = d.camera.eye();
+    texture_size_ = glm::vec2(scene.texture.levels[0].width, scene.texture.levels[0].height);
+    const glm::mat4 view_projection =
+        d.camera.projection(float(d.width) / float(d.height)) * d.camera.view();
+    triangles_ = transform_mesh(scene, view_projection, d.width, d.height);
+    bins_ = bin_triangles(triangles_, d.width, d.height);
+}
+
+void CoarseSurface::for_each_tile(const std::function<void(const Tile&)>& shade) const {
+    const int width = scene_->description.width;
+    const int height = scene_->description.height;
+    const int tile_count = bins_.tiles_x * bins_.tiles_y;
+    tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
+        Tile tile;
+        tile.surface_ = this;
+        for (int index = r.begin(); index != r.end(); ++index) {
+            tile.rect = bins_.rect(index, width, height);
+            rasterize_tile(triangles_, bins_.triangles[index], tile.rect, tile.visible_);
+            shade(tile);
+        }
+    });
+}
+
+// Fragment setup at the pixel centre: perspective-correct varyings, the re-orthonormalised
+// tangent frame, the view vector, and the footprint from the uv at the neighbouring pixel
+// centres on the same triangle's plane (what a GPU quad's dFdx/dFdy see).
+bool CoarseSurface::Tile::fragment(int x, int y, SurfaceFragment& out) const {
+    const int index = visible_[(y - rect.y0) * (rect.x1 - rect.x0) + (x - rect.x0)];
+    if (index < 0) {
+        return false;
+    }
+    const ScreenTriangle& t = surface_->triangles_[index];
+    const glm::vec2 centre(float(x) + 0.5f, float(y) + 0.5f);
+    const Varyings f = blend(t.varyings[0], t.varyings[1], t.varyings[2],
+                             perspective_weights(t, screen_weights(t, centre)));
+    const auto uv_at = [&](glm::vec2 p) {
+        const glm::vec3 w = perspective_weights(t, screen_weights(t, p));
+        return t.varyings[0].uv * w.x + t.varyings[1].uv * w.y + t.varyings[2].uv * w.z;
+    };
+    const glm::vec2 duv_dx = uv_at(centre + glm::vec2(1.0f, 0.0f)) - f.uv;
+    const glm::vec2 duv_dy = uv_at(centre + glm::vec2(0.0f, 1.0f)) - f.uv;
+
+    out.world_position = f.world_position;
+    out.normal = glm::normalize(f.normal);
+    out.tangent = glm::normalize(f.tangent - out.normal * glm::dot(out.normal, f.tangent));
+    out.bitangent =
+        (f.bitangent_sign < 0.0f ? -1.0f : 1.0f) * glm::cross(out.normal, out.tangent);
+    out.uv = f.uv;
+    out.uv_scale = f.uv_scale;
+    const glm::vec3 to_eye = surface_->eye_ - f.world_position;
+    out.eye_distance = glm::length(to_eye);
+    out.to_eye = to_eye / out.eye_distance;
+    out.view_ts = to_tangent_space(out, out.to_eye);
+    out.lod = shader::footprint_lod(surface_->texture_size_, duv_dx, duv_dy);
+    return true;
+}
+
+}  // namespace parallax

@@ -1,0 +1,49 @@
+// The ground truth (DESIGN.md, "truth"): the really displaced surface, ray traced with Embree 3.
+// The base mesh is tessellated into a micro-mesh (at least one vertex per texel by default),
+// each vertex displaced along the interpolated normal by -(1 - D) * depth_scale (bilinear D,
+// docs/conventions.md), and one primary ray per pixel centre is traced through it, plus a
+// shadow ray from each hit towards the light. Hits are shaded with the same shared shading
+// function as every technique, at the hit's uv, so truth and a technique differ only where
+// their intersections (uv, coverage) and shadows differ.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "core/scene.hpp"
+#include "cpu/frame.hpp"
+
+namespace parallax {
+
+struct TruthOptions {
+    float vertices_per_texel = 1.0f;  // micro-mesh density along each uv direction, >= 1
+};
+
+// The displaced micro-mesh of a scene's material, mesh, uv transform and depth scale, in an
+// Embree BVH. It does not depend on the camera, light or image size: build it once and render
+// many views of the same surface.
+class TruthScene {
+public:
+    TruthScene(const Scene& scene, const TruthOptions& options = {});
+    ~TruthScene();
+    TruthScene(const TruthScene&) = delete;
+    TruthScene& operator=(const TruthScene&) = delete;
+
+    std::int64_t triangle_count() const;
+    double build_seconds() const;  // tessellation + displacement + BVH build, wall time
+
+    struct Impl;
+    const Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+// Renders `scene` (its camera, light and size) against `truth`, which must have been built
+// from a scene with the same material, mesh, uv tiling and depth scale (parallax::Error if not).
+// AOVs as every renderer (fetches = 0: truth fetches only for shading), plus `shadow`. The
+// colour includes the shadows when scene.description.shadows is set.
+void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame);
+Frame render_truth(const Scene& scene, const TruthScene& truth);
+
+}  // namespace parallax
