@@ -1,5 +1,5 @@
 # One GoogleTest executable per *_test.cpp; the folder gives the CTest label, so a developer can
-# run a subset: ctest -L unit | technique | glsl | render | cli.
+# run a subset: ctest -L unit | technique | glsl | render | cli | truth | eval | report.
 include(GoogleTest)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
@@ -25,3 +25,6 @@ parallax_test_folder(techniques technique)
 parallax_test_folder(glsl glsl)
 parallax_test_folder(render render)
 parallax_test_folder(cli cli)
+parallax_test_folder(truth truth)
+parallax_test_folder(eval eval)
+parallax_test_folder(report report)

@@ -33,6 +33,7 @@ struct SceneFlags {
     int min_layers = 8;
     int max_layers = 32;
     int iterations = 4;
+    bool shadows = false;
 
     std::vector<CLI::Option*> options;  // to tell which flags were given
 

@@ -64,6 +64,9 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
             ->capture_default_str());
     add(app.add_option("--iterations", iterations, "parallax-slope: tangent-plane iterations")
             ->capture_default_str());
+    add(app.add_flag("--shadows", shadows,
+                     "Self-shadowing in the colour where the technique has it (truth: shadow "
+                     "rays); the shadow AOV is written either way"));
 }
 
 namespace {

@@ -36,6 +36,7 @@ json scene_to_json(const SceneDescription& s) {
             {"min_layers", s.min_layers},
             {"max_layers", s.max_layers},
             {"iterations", s.iterations},
+            {"shadows", s.shadows},
             {"size", {s.width, s.height}},
             {"shading",
              {{"ambient", s.shading.ambient},
@@ -128,6 +129,7 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
     read(j, "min_layers", s.min_layers, source);
     read(j, "max_layers", s.max_layers, source);
     read(j, "iterations", s.iterations, source);
+    read(j, "shadows", s.shadows, source);
     if (j.contains("size")) {
         std::vector<int> size;
         read(j, "size", size, source);

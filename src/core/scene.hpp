@@ -47,6 +47,7 @@ struct SceneDescription {
     int min_layers = 8;
     int max_layers = 32;
     int iterations = 4;
+    bool shadows = false;  // darken self-shadowed points in the colour (truth: shadow rays)
     int width = 1280;
     int height = 720;
     ShadingSettings shading;

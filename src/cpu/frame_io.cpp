@@ -65,7 +65,7 @@ json frame_sidecar(const Scene& scene, const Frame& frame, const FrameOutputs& o
         {"outputs",
          {{"color", outputs.color.filename().string()},
           {"aov", outputs.aov.empty() ? "" : outputs.aov.filename().string()},
-          {"aov_channels", {"u", "v", "depth", "mask", "fetches"}}}},
+          {"aov_channels", {"u", "v", "depth", "mask", "fetches", "shadow"}}}},
     };
 }
 
@@ -90,7 +90,8 @@ void write_frame(const Scene& scene, const Frame& frame, const FrameOutputs& out
                       {"v", frame.v},
                       {"depth", frame.depth},
                       {"mask", frame.mask},
-                      {"fetches", frame.fetches}});
+                      {"fetches", frame.fetches},
+                      {"shadow", frame.shadow}});
             written.push_back(outputs.aov);
         }
         if (!outputs.sidecar.empty()) {
