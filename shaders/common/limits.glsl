@@ -9,3 +9,6 @@ const int MAX_SLOPE_ITERATIONS = 32;
 // 0.06 degrees above the surface; below it (grazing, or a back-facing interpolated normal) the
 // view vector is bent up to this, so no offset is infinite.
 const float MIN_VIEW_COSINE = 0.001f;
+// A point light closer than this (world units) is treated as this far, so a surface point at
+// the light's position still gets finite radiance and a direction (+y there).
+const float MIN_LIGHT_DISTANCE = 0.0001f;

@@ -35,3 +35,14 @@ struct ShadingInputs {
     bool bump;            // false: the coarse normal (technique `none`)
     float light_visibility;  // 1: lit; 0: the seen point is in shadow (ambient only)
 };
+
+// The scene's light in world space (src/core/light.hpp fills it in). LIGHT_DIRECTIONAL: vector
+// is the unit direction towards the light; LIGHT_POINT: vector is its position, and radiance
+// falls off as 1 / d^2. radiance = colour * intensity, linear RGB.
+const int LIGHT_DIRECTIONAL = 0;
+const int LIGHT_POINT = 1;
+struct LightParams {
+    int kind;
+    vec3 vector;
+    vec3 radiance;
+};

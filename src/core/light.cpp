@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/parse.hpp"
+#include "core/shared_code.hpp"
 
 namespace parallax {
 namespace {
@@ -18,22 +19,20 @@ namespace {
 
 }  // namespace
 
+shader::LightParams light_params(const Light& light) {
+    shader::LightParams p;
+    p.kind = light.kind == Light::Kind::point ? shader::LIGHT_POINT : shader::LIGHT_DIRECTIONAL;
+    p.vector = light.vector;
+    p.radiance = light.color * light.intensity;
+    return p;
+}
+
 glm::vec3 direction_to_light(const Light& light, glm::vec3 point) {
-    if (light.kind == Light::Kind::directional) {
-        return glm::normalize(light.vector);
-    }
-    const glm::vec3 offset = light.vector - point;
-    const float d = glm::length(offset);
-    return d < kMinLightDistance ? glm::vec3(0.0f, 1.0f, 0.0f) : offset / d;
+    return shader::light_direction(light_params(light), point);
 }
 
 glm::vec3 radiance_at(const Light& light, glm::vec3 point) {
-    const glm::vec3 radiance = light.color * light.intensity;
-    if (light.kind == Light::Kind::directional) {
-        return radiance;
-    }
-    const float d = glm::max(glm::length(light.vector - point), kMinLightDistance);
-    return radiance / (d * d);
+    return shader::light_radiance(light_params(light), point);
 }
 
 Light parse_light(std::string_view text) {

@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "core/glm_config.hpp"
+#include "core/shared_types.hpp"
 
 namespace parallax {
 
@@ -19,9 +20,11 @@ struct Light {
     float intensity = 1.0f;
 };
 
-// A point light closer than this is treated as this far, so a surface point at the light's
+// Both from shaders/common/lighting.glsl (the GPU runs the same): a point light closer than
+// MIN_LIGHT_DISTANCE (limits.glsl) is treated as that far, so a surface point at the light's
 // position still gets finite radiance and a direction (+y there) instead of inf or NaN.
-inline constexpr float kMinLightDistance = 1e-4f;
+// The light as the shared code takes it (a GPU uniform block holds the same).
+shader::LightParams light_params(const Light& light);
 
 glm::vec3 direction_to_light(const Light& light, glm::vec3 point);  // unit
 glm::vec3 radiance_at(const Light& light, glm::vec3 point);         // linear RGB arriving there

@@ -3,18 +3,20 @@
 // points C++ callers need; the functions themselves are compiled once, in shared_code.cpp.
 #pragma once
 
-#include "core/glsl_compat.hpp"
+#include "core/shared_types.hpp"
 #include "core/techniques.hpp"
 
 namespace parallax::shader {
-
-#include "shared_types.inc"
 
 // Runs technique `t`'s trace_<name> function from shaders/techniques/.
 TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p);
 
 // shaders/common/footprint.glsl.
 float footprint_lod(vec2 texture_size, vec2 duv_dx, vec2 duv_dy);
+
+// shaders/common/lighting.glsl.
+vec3 light_direction(LightParams light, vec3 point);
+vec3 light_radiance(LightParams light, vec3 point);
 
 // shaders/common/shading.glsl.
 vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s, INOUT(int) fetches);

@@ -71,7 +71,9 @@ void CoarseSurface::for_each_tile(const std::function<void(const Tile&)>& shade)
 
 // Fragment setup at the pixel centre: perspective-correct varyings, the re-orthonormalised
 // tangent frame, the view vector, and the footprint from the uv at the neighbouring pixel
-// centres on the same triangle's plane (what a GPU quad's dFdx/dFdy see).
+// centre of the pixel's 2x2 quad, on the same triangle's plane (what a GPU quad's fine
+// derivatives see; rows count from the top here and from the bottom in GL, and an even image
+// height keeps the quads aligned).
 bool CoarseSurface::Tile::fragment(int x, int y, SurfaceFragment& out) const {
     const int index = visible_[(y - rect.y0) * (rect.x1 - rect.x0) + (x - rect.x0)];
     if (index < 0) {
@@ -85,8 +87,12 @@ bool CoarseSurface::Tile::fragment(int x, int y, SurfaceFragment& out) const {
         const glm::vec3 w = perspective_weights(t, screen_weights(t, p));
         return t.varyings[0].uv * w.x + t.varyings[1].uv * w.y + t.varyings[2].uv * w.z;
     };
-    const glm::vec2 duv_dx = uv_at(centre + glm::vec2(1.0f, 0.0f)) - f.uv;
-    const glm::vec2 duv_dy = uv_at(centre + glm::vec2(0.0f, 1.0f)) - f.uv;
+    // GL's fine derivatives (dFdxFine, dFdyFine) difference the two pixels of the pixel's 2x2
+    // quad: forward from an even column or row, backward from an odd one. The same here.
+    const glm::vec2 duv_dx = x % 2 == 0 ? uv_at(centre + glm::vec2(1.0f, 0.0f)) - f.uv
+                                        : f.uv - uv_at(centre - glm::vec2(1.0f, 0.0f));
+    const glm::vec2 duv_dy = y % 2 == 0 ? uv_at(centre + glm::vec2(0.0f, 1.0f)) - f.uv
+                                        : f.uv - uv_at(centre - glm::vec2(0.0f, 1.0f));
 
     out.world_position = f.world_position;
     out.normal = glm::normalize(f.normal);

@@ -56,7 +56,7 @@ TEST(Light, PointFallsOffWithInverseSquare) {
     expect_near(radiance_at(light, {0, 6, 0}), glm::vec3(8.0f / 16.0f), kTol);
 }
 
-// At the light's own position both results stay finite (kMinLightDistance).
+// At the light's own position both results stay finite (MIN_LIGHT_DISTANCE).
 TEST(Light, PointAtTheLightStaysFinite) {
     Light light;
     light.kind = Light::Kind::point;
