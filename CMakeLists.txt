@@ -27,6 +27,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy egl)
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -11,8 +11,8 @@
 #include "core/contact_sheet.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
-#include "cpu/cpu_renderer.hpp"
 #include "cpu/frame_io.hpp"
+#include "frame_renderer.hpp"
 
 namespace parallax::cli {
 
@@ -22,6 +22,7 @@ struct GalleryFlags {
     SceneFlags scene;
     std::string out_dir = "out";
     std::vector<std::string> techniques;
+    std::string backend = "cpu";
 };
 
 struct GalleryEntry {
@@ -102,6 +103,7 @@ Action add_gallery_command(CLI::App& app) {
         ->capture_default_str();
     gallery->add_option("--techniques", flags->techniques, "Techniques to render (default: all)")
         ->delimiter(',');
+    add_backend_flag(*gallery, flags->backend);
     return [flags] {
         SceneDescription description = flags->scene.describe();
         std::vector<const TechniqueInfo*> chosen;
@@ -122,6 +124,7 @@ Action add_gallery_command(CLI::App& app) {
         const std::vector<std::string> inputs = flags->scene.input_files();
 
         Scene scene = build_scene(description);
+        FrameRenderer renderer(flags->backend);
         std::vector<GalleryEntry> entries;
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const TechniqueInfo& t = *chosen[i];
@@ -134,7 +137,7 @@ Action add_gallery_command(CLI::App& app) {
             for (const auto& path : {outputs.color, outputs.aov, outputs.sidecar}) {
                 check_output_path(path.string(), path.extension().string(), "--out-dir", inputs);
             }
-            const Frame frame = render_cpu(scene);
+            const Frame frame = renderer.render(scene);
             write_frame(scene, frame, outputs);
             entries.push_back(
                 {&t, outputs.color.filename().string(), frame.stats, color_for_display(frame)});

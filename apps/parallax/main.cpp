@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     });
     const parallax::cli::Action render = parallax::cli::add_render_command(app);
     const parallax::cli::Action gallery = parallax::cli::add_gallery_command(app);
+    const parallax::cli::Action compare = parallax::cli::add_compare_command(app);
     const parallax::cli::Action techniques = parallax::cli::add_techniques_command(app);
     try {
         app.parse(argc, argv);
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
             render();
         } else if (app.got_subcommand("gallery")) {
             gallery();
+        } else if (app.got_subcommand("compare")) {
+            compare();
         } else {
             techniques();
         }

@@ -3,8 +3,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "cpu/cpu_renderer.hpp"
+#include "core/error.hpp"
 #include "cpu/frame_io.hpp"
+#include "frame_renderer.hpp"
 
 namespace parallax::cli {
 
@@ -16,6 +17,8 @@ struct RenderFlags {
     std::string aov;
     bool no_aov = false;
     bool quiet = false;
+    std::string backend = "cpu";
+    float truth_density = 1.0f;
 };
 
 std::filesystem::path with_extension(const std::string& path, const char* extension) {
@@ -36,6 +39,11 @@ Action add_render_command(CLI::App& app) {
     render->add_option("--aov", flags->aov, "AOV EXR (default: --out with .exr)");
     render->add_flag("--no-aov", flags->no_aov, "Do not write the AOV EXR");
     render->add_flag("--quiet,-q", flags->quiet, "Print nothing on success");
+    add_backend_flag(*render, flags->backend);
+    render
+        ->add_option("--truth-density", flags->truth_density,
+                     "truth: micro-mesh vertices per texel along u and v (>= 1)")
+        ->capture_default_str();
     return [flags] {
         const SceneDescription description = flags->scene.describe();
         const std::vector<std::string> inputs = flags->scene.input_files();
@@ -50,14 +58,20 @@ Action add_render_command(CLI::App& app) {
         outputs.sidecar = with_extension(flags->out, ".json");
         check_output_path(outputs.sidecar.string(), ".json", "--out (sidecar)", inputs);
 
+        if (!(flags->truth_density >= 1.0f && flags->truth_density <= 8.0f)) {
+            throw Error("--truth-density: expected a number in [1, 8], got " +
+                        std::to_string(flags->truth_density));
+        }
         const Scene scene = build_scene(description);
-        const Frame frame = render_cpu(scene);
+        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density});
+        const Frame frame = renderer.render(scene);
         write_frame(scene, frame, outputs);
         if (!flags->quiet) {
-            std::printf("%s: %s on %s, %dx%d, %.1f fetches/pixel (max %d), %.3f s -> %s\n",
+            std::printf("%s: %s on %s, %dx%d, %s, %.1f fetches/pixel (max %d), %.3f s -> %s\n",
                         technique_info(description.technique).name, scene.material.name.c_str(),
                         scene.mesh.name.c_str(), frame.width, frame.height,
-                        frame.stats.mean_fetches, frame.stats.max_fetches, frame.stats.wall_seconds,
+                        renderer.describe().c_str(), frame.stats.mean_fetches,
+                        frame.stats.max_fetches, frame.stats.wall_seconds,
                         outputs.color.string().c_str());
         }
     };

@@ -110,8 +110,8 @@ void save_animated_webp(const std::filesystem::path& path, const std::vector<Ima
     write_file_atomically(path, [&](const std::filesystem::path& temporary) {
         std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(temporary.c_str(), "wb"),
                                                              std::fclose);
-        if (!file || std::fwrite(webp.data.bytes, 1, webp.data.size, file.get()) !=
-                         webp.data.size) {
+        if (!file ||
+            std::fwrite(webp.data.bytes, 1, webp.data.size, file.get()) != webp.data.size) {
             throw Error("cannot write animation '" + name + "'");
         }
         if (std::fclose(file.release()) != 0) {

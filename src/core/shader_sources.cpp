@@ -1,5 +1,7 @@
 #include "core/shader_sources.hpp"
 
+#include <algorithm>
+#include <regex>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -26,13 +28,59 @@ std::vector<std::string> shared_shader_names() {
     return names;
 }
 
-std::string assemble_shared_glsl() {
-    std::string source = "#version 450 core\n" + shader_file_text("glsl/prelude.glsl");
-    int number = 1;
-    for (const std::string& name : shared_shader_names()) {
-        source += "#line 1 " + std::to_string(number++) + "\n" + shader_file_text(name) + "\n";
+namespace {
+
+int line_count(const std::string& text) {
+    return int(std::count(text.begin(), text.end(), '\n'));
+}
+
+}  // namespace
+
+AssembledGlsl assemble_glsl(const std::string& defines,
+                            const std::vector<std::string>& glue_files) {
+    AssembledGlsl a;
+    a.source = "#version 450 core\n" + defines;
+    std::vector<std::string> files = {"glsl/prelude.glsl"};
+    const std::vector<std::string> shared = shared_shader_names();
+    files.insert(files.end(), shared.begin(), shared.end());
+    files.insert(files.end(), glue_files.begin(), glue_files.end());
+    for (const std::string& name : files) {
+        std::string text = shader_file_text(name);
+        if (text.empty() || text.back() != '\n') {
+            text += '\n';
+        }
+        a.files.emplace_back(line_count(a.source) + 1, name);
+        a.source += text;
     }
-    return source;
+    return a;
+}
+
+std::string assemble_shared_glsl(const std::string& defines,
+                                 const std::vector<std::string>& glue_files) {
+    return assemble_glsl(defines, glue_files).source;
+}
+
+std::string AssembledGlsl::location(int line) const {
+    for (auto it = files.rbegin(); it != files.rend(); ++it) {
+        if (line >= it->first) {
+            return it->second + ":" + std::to_string(line - it->first + 1);
+        }
+    }
+    return "line " + std::to_string(line);
+}
+
+std::string AssembledGlsl::name_files_in_log(const std::string& log) const {
+    static const std::regex reference(R"(\b0(:|\()(\d+)\)?)");
+    std::string out;
+    std::size_t last = 0;
+    for (std::sregex_iterator it(log.begin(), log.end(), reference); it != std::sregex_iterator();
+         ++it) {
+        const std::smatch& m = *it;
+        out +=
+            log.substr(last, std::size_t(m.position(0)) - last) + location(std::stoi(m[2].str()));
+        last = std::size_t(m.position(0) + m.length(0));
+    }
+    return out + log.substr(last);
 }
 
 }  // namespace parallax

@@ -21,9 +21,28 @@ std::string shader_file_text(const std::string& name);
 // The file names listed in shaders/shared.list, in order.
 std::vector<std::string> shared_shader_names();
 
-// "#version 450 core", the GLSL prelude, then every shared file in order, each preceded by a
-// `#line 1 <n>` directive so a compiler error names file number n; shared_shader_names()[n - 1]
-// is that file (GLSL's #line takes a source-string number, not a name).
-std::string assemble_shared_glsl();
+// A complete GLSL source assembled from embedded files, and where each file starts in it, so a
+// compiler's line number can be traced back to a file and line. (GLSL's `#line L N` would do
+// this, but Mesa ignores the source-string number N in its messages; plain line numbers are
+// reported the same by every compiler.)
+struct AssembledGlsl {
+    std::string source;
+    std::vector<std::pair<int, std::string>> files;  // (first line, 1-based; file name), ascending
+
+    // "techniques/pom.glsl:12" for a line of the source; "line N" before the first file.
+    std::string location(int line) const;
+    // A compiler log with each "0:LINE" (Mesa, glslang) or "0(LINE)" (NVIDIA) reference to this
+    // source rewritten as location(LINE).
+    std::string name_files_in_log(const std::string& log) const;
+};
+
+// "#version 450 core", `defines` (e.g. "#define X 1\n"), the GLSL prelude, every shared file of
+// shared.list in order, then each of `glue_files` (e.g. "glsl/render.frag").
+AssembledGlsl assemble_glsl(const std::string& defines = "",
+                            const std::vector<std::string>& glue_files = {});
+
+// assemble_glsl(defines, glue_files).source.
+std::string assemble_shared_glsl(const std::string& defines = "",
+                                 const std::vector<std::string>& glue_files = {});
 
 }  // namespace parallax

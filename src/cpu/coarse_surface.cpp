@@ -58,15 +58,16 @@ void CoarseSurface::for_each_tile(const std::function<void(const Tile&)>& shade)
     const int width = scene_->description.width;
     const int height = scene_->description.height;
     const int tile_count = bins_.tiles_x * bins_.tiles_y;
-    tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
-        Tile tile;
-        tile.surface_ = this;
-        for (int index = r.begin(); index != r.end(); ++index) {
-            tile.rect = bins_.rect(index, width, height);
-            rasterize_tile(triangles_, bins_.triangles[index], tile.rect, tile.visible_);
-            shade(tile);
-        }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
+            Tile tile;
+            tile.surface_ = this;
+            for (int index = r.begin(); index != r.end(); ++index) {
+                tile.rect = bins_.rect(index, width, height);
+                rasterize_tile(triangles_, bins_.triangles[index], tile.rect, tile.visible_);
+                shade(tile);
+            }
+        });
 }
 
 // Fragment setup at the pixel centre: perspective-correct varyings, the re-orthonormalised
@@ -97,8 +98,7 @@ bool CoarseSurface::Tile::fragment(int x, int y, SurfaceFragment& out) const {
     out.world_position = f.world_position;
     out.normal = glm::normalize(f.normal);
     out.tangent = glm::normalize(f.tangent - out.normal * glm::dot(out.normal, f.tangent));
-    out.bitangent =
-        (f.bitangent_sign < 0.0f ? -1.0f : 1.0f) * glm::cross(out.normal, out.tangent);
+    out.bitangent = (f.bitangent_sign < 0.0f ? -1.0f : 1.0f) * glm::cross(out.normal, out.tangent);
     out.uv = f.uv;
     out.uv_scale = f.uv_scale;
     const glm::vec3 to_eye = surface_->eye_ - f.world_position;

@@ -15,30 +15,30 @@ namespace parallax {
 // The coarse surface at one pixel centre.
 struct SurfaceFragment {
     glm::vec3 world_position;  // on the coarse surface
-    glm::vec3 normal;          // unit; tangent and bitangent complete the frame (docs/conventions.md)
+    glm::vec3 normal;  // unit; tangent and bitangent complete the frame (docs/conventions.md)
     glm::vec3 tangent;
     glm::vec3 bitangent;
-    glm::vec2 uv;              // after the uv transform, unwrapped
-    float uv_scale;            // world length of one uv unit here
-    glm::vec3 to_eye;          // unit, world space
-    glm::vec3 view_ts;         // to_eye in the tangent frame
-    float eye_distance;        // eye to world_position
-    float lod;                 // footprint_lod of this pixel (shaders/common/footprint.glsl)
+    glm::vec2 uv;        // after the uv transform, unwrapped
+    float uv_scale;      // world length of one uv unit here
+    glm::vec3 to_eye;    // unit, world space
+    glm::vec3 view_ts;   // to_eye in the tangent frame
+    float eye_distance;  // eye to world_position
+    float lod;           // footprint_lod of this pixel (shaders/common/footprint.glsl)
 };
 
 // Expresses a world-space direction in a fragment's tangent frame.
 glm::vec3 to_tangent_space(const SurfaceFragment& f, glm::vec3 world_direction);
 
 class CoarseSurface {
-public:
+  public:
     // One tile of the frame, rasterized: which pixels the mesh covers, and their fragments.
     class Tile {
-    public:
+      public:
         TileRect rect;
         // The fragment at pixel (x, y) of this tile; false where the mesh does not cover it.
         bool fragment(int x, int y, SurfaceFragment& out) const;
 
-    private:
+      private:
         friend class CoarseSurface;
         const CoarseSurface* surface_ = nullptr;
         std::vector<int> visible_;
@@ -50,7 +50,7 @@ public:
     // Rasterizes every tile, in parallel (oneTBB), and calls `shade` once per tile.
     void for_each_tile(const std::function<void(const Tile&)>& shade) const;
 
-private:
+  private:
     const Scene* scene_;
     glm::vec3 eye_;
     glm::vec2 texture_size_;

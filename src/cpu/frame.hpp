@@ -18,6 +18,7 @@ struct FrameStats {
     int max_fetches = 0;
     double mean_shading_fetches = 0.0;  // shading's own fetches (albedo + bump gradient)
     double wall_seconds = 0.0;
+    double gpu_seconds = 0.0;  // GPU renderer only: the draw's GPU time (GL timer query)
 };
 
 // All planes row-major, row 0 at the top of the image. Uncovered pixels hold zeros in every

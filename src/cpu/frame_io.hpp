@@ -1,7 +1,7 @@
 // Writing a frame: the colour PNG (sRGB, 8-bit), the AOV EXR (float channels u, v, depth, mask,
-// fetches, shadow) and the JSON sidecar that lets any program reproduce or check the frame (DESIGN.md,
-// "Conventions"). Every file is written to a temporary name and renamed, so a failure leaves no
-// partial output.
+// fetches, shadow) and the JSON sidecar that lets any program reproduce or check the frame
+// (DESIGN.md, "Conventions"). Every file is written to a temporary name and renamed, so a failure
+// leaves no partial output.
 #pragma once
 
 #include <filesystem>

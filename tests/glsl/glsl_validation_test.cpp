@@ -78,10 +78,9 @@ ProcessResult validate(const testing::TempDir& dir, const std::string& name,
 
 // A fragment shader main() that traces with `function` and shades the result, as the GPU glue
 // does: a sampler uniform, interpolated uv and texture-space vectors, TechniqueParams filled
-// from constants. `#line 1 0` makes errors in this part read "0:<line>".
+// from constants.
 std::string fragment_main(const TechniqueInfo& info) {
-    return std::string(R"(#line 1 0
-layout(binding = 0) uniform sampler2D u_material;
+    return std::string(R"(layout(binding = 0) uniform sampler2D u_material;
 layout(location = 0) in vec2 v_uv;
 layout(location = 1) in vec3 v_view_ts;
 layout(location = 2) in vec3 v_light_ts;
@@ -116,26 +115,16 @@ void main() {
 )";
 }
 
-// "0 = main, 1 = common/limits.glsl, ...": how to read the validator's "ERROR: <n>:<line>".
-std::string file_numbers() {
-    std::string text = "0 = main";
-    int n = 1;
-    for (const std::string& name : shared_shader_names()) {
-        text += ", " + std::to_string(n++) + " = " + name;
-    }
-    return text;
-}
-
 TEST(GlslValidation, EveryTechniqueCompilesAsGlsl450AndToSpirv) {
     const testing::TempDir dir;
-    const std::string shared = assemble_shared_glsl();
-    ASSERT_EQ(shared.rfind("#version 450 core\n", 0), 0u) << "the version must come first";
+    const AssembledGlsl shared = assemble_glsl();
+    ASSERT_EQ(shared.source.rfind("#version 450 core\n", 0), 0u) << "the version must come first";
     for (const TechniqueInfo& info : shader_techniques()) {
-        const std::string source = shared + fragment_main(info);
+        const std::string source = shared.source + fragment_main(info);
         for (bool spirv : {false, true}) {
             const ProcessResult r = validate(dir, info.name, source, spirv);
             EXPECT_EQ(r.exit_code, 0) << info.name << (spirv ? " (-G)" : "") << ":\n"
-                                      << r.output << "\nsource numbers: " << file_numbers();
+                                      << shared.name_files_in_log(r.output);
         }
     }
 }
@@ -162,23 +151,23 @@ TEST(GlslValidation, BrokenSourcesFail) {
     }
 }
 
-TEST(GlslValidation, ErrorsNameTheSharedFileByNumber) {
-    // assemble_shared_glsl puts `#line 1 <n>` before the n-th file of shared.list, so an error on
-    // the first line of techniques/pom.glsl reads "ERROR: <n>:1:".
-    const std::vector<std::string> names = shared_shader_names();
-    const auto it = std::find(names.begin(), names.end(), "techniques/pom.glsl");
-    ASSERT_NE(it, names.end());
-    const int number = int(it - names.begin()) + 1;
-    std::string source = assemble_shared_glsl();
-    const std::string marker = "#line 1 " + std::to_string(number) + "\n";
-    const std::size_t at = source.find(marker);
-    ASSERT_NE(at, std::string::npos);
-    source.insert(at + marker.size(), "this is not glsl;\n");
+TEST(GlslValidation, ErrorsMapBackToTheSharedFileAndLine) {
+    // An error on the first line of techniques/pom.glsl: the validator reports a line of the
+    // assembled source ("ERROR: 0:<line>:"), which AssembledGlsl maps back to pom.glsl:1.
+    AssembledGlsl a = assemble_glsl();
+    const auto file = std::find_if(a.files.begin(), a.files.end(),
+                                   [](const auto& f) { return f.second == "techniques/pom.glsl"; });
+    ASSERT_NE(file, a.files.end());
+    std::size_t at = 0;
+    for (int line = 1; line < file->first; ++line) {
+        at = a.source.find('\n', at) + 1;
+    }
+    a.source.insert(at, "this is not glsl; ");
     const testing::TempDir dir;
-    const ProcessResult r = validate(dir, "numbered", source + "void main() {}\n", false);
+    const ProcessResult r = validate(dir, "located", a.source + "void main() {}\n", false);
     EXPECT_NE(r.exit_code, 0);
-    EXPECT_NE(r.output.find("ERROR: " + std::to_string(number) + ":1:"), std::string::npos)
-        << r.output;
+    EXPECT_NE(a.name_files_in_log(r.output).find("techniques/pom.glsl:1:"), std::string::npos)
+        << a.name_files_in_log(r.output);
 }
 
 TEST(GlslValidation, SharedListFilesAreEmbeddedAndUpToDate) {
@@ -233,8 +222,8 @@ TEST(GlslValidation, TechniqueFilesListAndRegistryAgree) {
                 std::string("TraceResult ") + shader_techniques()[i].glsl_function + "(";
             if (text.find(definition) != std::string::npos) {
                 EXPECT_TRUE(defined_in[i].empty())
-                    << shader_techniques()[i].glsl_function << " is defined in both " << defined_in[i]
-                    << " and " << name;
+                    << shader_techniques()[i].glsl_function << " is defined in both "
+                    << defined_in[i] << " and " << name;
                 defined_in[i] = name;
                 ++entries;
             }

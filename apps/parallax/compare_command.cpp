@@ -1,0 +1,336 @@
+// `parallax compare`: the evaluation sweep (src/eval/sweep.hpp) of techniques against the
+// ray-traced truth, written as results.csv, results.json and an HTML report (docs/compare.md).
+// The whole output is staged in a hidden folder beside --out-dir and renamed into place only
+// when complete, so a failed or interrupted run never leaves a half-written report.
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <random>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "core/parse.hpp"
+#include "eval/report.hpp"
+#include "eval/sweep.hpp"
+
+namespace parallax::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareFlags {
+    bool quick = false;
+    std::string techniques, materials, meshes, elevations, layers, iterations, size;
+    int material_size = 0;
+    float depth_scale = 0.0f;
+    float yaw = 0.0f;
+    float distance = 0.0f;
+    int animation_frames = 0;
+    std::string out_dir = "compare";
+    std::vector<CLI::Option*> options;  // to tell which flags were given
+
+    bool has(const char* name) const {
+        return std::any_of(options.begin(), options.end(), [&](const CLI::Option* o) {
+            return o->get_name() == name && o->count() > 0;
+        });
+    }
+};
+
+// "a,b,c" -> {a, b, c}; "" -> {} (an empty axis, which validate() reports by its flag).
+std::vector<std::string> split_list(const std::string& text, const char* flag) {
+    std::vector<std::string> items;
+    if (text.empty()) {
+        return items;
+    }
+    std::size_t begin = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', begin);
+        items.push_back(text.substr(begin, comma - begin));
+        if (items.back().empty()) {
+            throw Error(fmt::format("{}: empty entry in '{}'", flag, text));
+        }
+        if (comma == std::string::npos) {
+            return items;
+        }
+        begin = comma + 1;
+    }
+}
+
+std::vector<int> parse_ints(const std::string& text, const char* flag) {
+    std::vector<int> values;
+    for (const std::string& item : split_list(text, flag)) {
+        int value = 0;
+        const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+        if (error != std::errc() || end != item.data() + item.size()) {
+            throw Error(
+                fmt::format("{}: expected comma-separated whole numbers, got '{}'", flag, text));
+        }
+        values.push_back(value);
+    }
+    return values;
+}
+
+std::vector<Technique> parse_techniques(const std::string& text) {
+    std::vector<std::string> names;
+    for (const TechniqueInfo& t : shader_techniques()) {
+        names.push_back(t.name);
+    }
+    std::vector<Technique> techniques;
+    for (const std::string& name : split_list(text, "--techniques")) {
+        try {
+            techniques.push_back(technique_from_name(name));
+        } catch (const Error&) {
+            throw Error(fmt::format("--techniques: unknown technique '{}' (expected one of: {})",
+                                    name, fmt::join(names, ", ")));
+        }
+    }
+    return techniques;  // validate() rejects truth with its own message
+}
+
+// The preset (--quick or the full sweep) with every given flag applied on top.
+SweepSpec describe(const CompareFlags& f) {
+    SweepSpec s = f.quick ? quick_sweep() : full_sweep();
+    if (f.has("--techniques"))
+        s.techniques = parse_techniques(f.techniques);
+    if (f.has("--materials"))
+        s.materials = split_list(f.materials, "--materials");
+    if (f.has("--meshes"))
+        s.meshes = split_list(f.meshes, "--meshes");
+    if (f.has("--elevations")) {
+        const auto values =
+            f.elevations.empty() ? std::vector<float>() : try_parse_floats(f.elevations);
+        if (!values) {
+            throw Error("--elevations: expected comma-separated degrees, got '" + f.elevations +
+                        "'");
+        }
+        s.elevations = *values;
+    }
+    if (f.has("--layers"))
+        s.layers = parse_ints(f.layers, "--layers");
+    if (f.has("--iterations"))
+        s.iterations = parse_ints(f.iterations, "--iterations");
+    if (f.has("--size"))
+        std::tie(s.width, s.height) = parse_size(f.size);
+    if (f.has("--material-size"))
+        s.material_size = f.material_size;
+    if (f.has("--depth-scale"))
+        s.depth_scale = f.depth_scale;
+    if (f.has("--yaw"))
+        s.yaw = f.yaw;
+    if (f.has("--distance"))
+        s.distance = f.distance;
+    if (f.has("--animation-frames"))
+        s.animation_frames = f.animation_frames;
+    validate(s);
+    return s;
+}
+
+// --out-dir as a folder path without a trailing separator ("out/" -> "out").
+fs::path target_folder(const std::string& text) {
+    fs::path target = fs::path(text).lexically_normal();
+    if (!target.has_filename()) {
+        target = target.parent_path();
+    }
+    if (target.empty() || target.filename() == "." || target.filename() == "..") {
+        throw Error("--out-dir: expected a folder name, got '" + text + "'");
+    }
+    return target;
+}
+
+bool is_compare_output(const fs::path& folder) {
+    std::ifstream in(folder / "results.json");
+    const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+    return !json.is_discarded() && json.is_object() &&
+           json.value("generator", "") == std::string(kCompareGenerator);
+}
+
+// A folder we may write over: missing, empty, or an earlier compare's output.
+void check_replaceable(const fs::path& target) {
+    std::error_code error;
+    if (!fs::exists(target, error)) {
+        return;
+    }
+    if (!fs::is_directory(target) || (!fs::is_empty(target, error) && !is_compare_output(target))) {
+        throw Error("--out-dir: '" + target.string() +
+                    "' exists and is not a parallax compare output");
+    }
+}
+
+fs::path hidden_sibling(const fs::path& target, const char* role) {
+    std::random_device device;
+    return target.parent_path() /
+           fmt::format(".{}.{}-{:08x}", target.filename().string(), role, device());
+}
+
+// The hidden folder the report is written into; removed on destruction unless committed.
+class StagingFolder {
+  public:
+    explicit StagingFolder(const fs::path& target) : target_(target) {
+        const fs::path parent = target.parent_path().empty() ? "." : target.parent_path();
+        if (!fs::is_directory(parent)) {
+            throw Error("--out-dir: parent folder '" + parent.string() + "' does not exist");
+        }
+        check_replaceable(target);
+        target_ = parent / target.filename();
+        path_ = hidden_sibling(target_, "staging");
+        std::error_code error;
+        if (!fs::create_directory(path_, error)) {
+            throw Error("--out-dir: cannot create a folder in '" + parent.string() +
+                        "': " + (error ? error.message() : "it already exists"));
+        }
+    }
+    ~StagingFolder() {
+        if (!path_.empty()) {
+            std::error_code ignored;
+            fs::remove_all(path_, ignored);
+        }
+    }
+    StagingFolder(const StagingFolder&) = delete;
+    StagingFolder& operator=(const StagingFolder&) = delete;
+
+    const fs::path& path() const { return path_; }
+
+    // Moves the staged output to --out-dir, replacing what check_replaceable allowed.
+    void commit() {
+        check_replaceable(target_);
+        std::error_code error;
+        fs::path old;
+        if (fs::exists(target_)) {
+            old = hidden_sibling(target_, "old");
+            fs::rename(target_, old, error);
+            if (error) {
+                throw Error("--out-dir: cannot replace '" + target_.string() +
+                            "': " + error.message());
+            }
+        }
+        fs::rename(path_, target_, error);
+        if (error) {
+            std::error_code ignored;
+            if (!old.empty()) {
+                fs::rename(old, target_, ignored);
+            }
+            throw Error("--out-dir: cannot move the report to '" + target_.string() +
+                        "': " + error.message());
+        }
+        path_.clear();
+        if (!old.empty()) {
+            fs::remove_all(old, error);
+        }
+    }
+
+  private:
+    fs::path target_;
+    fs::path path_;
+};
+
+std::string joined(const std::vector<std::string>& items) {
+    return fmt::format("{}", fmt::join(items, ","));
+}
+
+std::string technique_list(const SweepSpec& spec) {
+    std::vector<std::string> names;
+    for (const Technique t : spec.techniques) {
+        names.push_back(technique_info(t).name);
+    }
+    return joined(names);
+}
+
+// " (default: 8,16,32,64; --quick: 8,32)": the presets' values for the help text, taken from
+// the presets themselves so the help cannot drift from them.
+template <class Get>
+std::string defaults(Get get) {
+    const std::string full = get(full_sweep()), quick = get(quick_sweep());
+    return " (default: " + full + (quick == full ? "" : "; --quick: " + quick) + ")";
+}
+
+}  // namespace
+
+Action add_compare_command(CLI::App& app) {
+    auto flags = std::make_shared<CompareFlags>();
+    CLI::App* compare = app.add_subcommand(
+        "compare",
+        "Measure techniques against the ray-traced truth over a sweep of materials, meshes, "
+        "elevations and parameters: results.csv, results.json and an HTML report");
+    const auto add = [&](CLI::Option* o) { flags->options.push_back(o); };
+    const auto list = [](const std::vector<std::string>& v) { return joined(v); };
+    const auto numbers = [](const auto& v) { return fmt::format("{}", fmt::join(v, ",")); };
+    add(compare->add_flag("--quick", flags->quick,
+                          "The small preset (CI, README); flags given as well override it"));
+    add(compare->add_option("--techniques", flags->techniques,
+                            "Techniques to measure, comma-separated (not truth: the reference)" +
+                                defaults(technique_list)));
+    add(compare->add_option(
+        "--materials", flags->materials,
+        "Built-in materials" + defaults([&](const SweepSpec& s) { return list(s.materials); })));
+    add(compare->add_option("--meshes", flags->meshes, "Meshes" + defaults([&](const SweepSpec& s) {
+                                                           return list(s.meshes);
+                                                       })));
+    add(compare->add_option(
+        "--elevations", flags->elevations,
+        "Camera elevations, degrees in (0, 90]" +
+            defaults([&](const SweepSpec& s) { return numbers(s.elevations); })));
+    add(compare->add_option("--layers", flags->layers,
+                            "steep, pom: layer counts (each sets min and max)" +
+                                defaults([&](const SweepSpec& s) { return numbers(s.layers); })));
+    add(compare->add_option("--iterations", flags->iterations,
+                            "parallax-slope: iteration counts" + defaults([&](const SweepSpec& s) {
+                                return numbers(s.iterations);
+                            })));
+    add(compare->add_option("--size", flags->size, "Image size WxH" + defaults([](auto s) {
+                                                       return fmt::format("{}x{}", s.width,
+                                                                          s.height);
+                                                   })));
+    add(compare->add_option("--material-size", flags->material_size,
+                            "Texels per side of each material" + defaults([](const SweepSpec& s) {
+                                return std::to_string(s.material_size);
+                            })));
+    add(compare->add_option("--depth-scale", flags->depth_scale,
+                            "Shell depth in uv units" + defaults([](const SweepSpec& s) {
+                                return fmt::format("{:g}", s.depth_scale);
+                            })));
+    add(compare->add_option("--yaw", flags->yaw,
+                            "Camera azimuth, degrees" + defaults([](const SweepSpec& s) {
+                                return fmt::format("{:g}", s.yaw);
+                            })));
+    add(compare->add_option("--distance", flags->distance,
+                            "Camera distance" + defaults([](const SweepSpec& s) {
+                                return fmt::format("{:g}", s.distance);
+                            })));
+    add(compare->add_option(
+        "--animation-frames", flags->animation_frames,
+        "Frames of each orbit animation, 0 = none" +
+            defaults([](const SweepSpec& s) { return std::to_string(s.animation_frames); })));
+    add(compare
+            ->add_option("--out-dir", flags->out_dir,
+                         "Output folder: created, or replaced if it holds an earlier "
+                         "compare's output")
+            ->capture_default_str());
+    return [flags] {
+        const SweepSpec spec = describe(*flags);
+        const fs::path target = target_folder(flags->out_dir);
+        StagingFolder staging(target);
+        // A self-overwriting progress line only makes sense on a terminal, not in a log file.
+        const SweepResult result =
+            run_sweep(spec, staging.path() / "report", isatty(fileno(stderr)) ? stderr : nullptr);
+        write_report(staging.path(), spec, result);
+        staging.commit();
+
+        const std::vector<VariantSummary> summary = summarize(result.rows);
+        std::printf("best by mean uv error (of %zu variants, %zu frames, %.1f s):\n",
+                    summary.size(), result.rows.size(), result.total_seconds);
+        for (std::size_t i = 0; i < std::min<std::size_t>(3, summary.size()); ++i) {
+            const VariantSummary& v = summary[i];
+            std::printf("  %zu. %-26s %8.3f texels  %7.1f fetches/pixel\n", i + 1,
+                        variant_name(v.technique, v.parameter).c_str(), v.uv_mean, v.mean_fetches);
+        }
+        std::printf("wrote %s\n", (target / "report" / "index.html").string().c_str());
+    };
+}
+
+}  // namespace parallax::cli

@@ -1,0 +1,125 @@
+// CPU/GPU parity (issue 4): every shared technique on every built-in mesh, rendered by the CPU
+// reference renderer and by OpenGL (llvmpipe here, a real GPU elsewhere) from the same shared
+// source, must agree. Tolerances and why:
+// - coverage: both rasterize the same triangles at the same pixel centres, but GL's edge rules
+//   (top-left) and its fixed-point snapping differ from our inclusive float edge test on the
+//   outline, so pixels exactly on an edge may go either way: at most 0.5 % of covered pixels;
+// - uv within 0.05 texel on >= 99 % of pixels covered by both: the same float arithmetic in a
+//   different order (GPU FMA, varyings interpolated by the rasterizer) moves uv by ~1e-6; the
+//   1 % allows for pixels where a search's stopping sample flips on such a rounding (a ray
+//   grazing a layer), which moves the hit by a layer;
+// - colour PSNR >= 40 dB (display-encoded): same shading code; texture filtering differs only
+//   in the GPU's reduced-precision bilinear weights (8 bits on llvmpipe, GL allows that).
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/scene.hpp"
+#include "core/shader_sources.hpp"
+#include "cpu/cpu_renderer.hpp"
+#include "cpu/frame_io.hpp"
+#include "gpu/gl_program.hpp"
+#include "gpu/gpu_renderer.hpp"
+
+namespace parallax {
+namespace {
+
+GpuRenderer& gpu() {
+    static GpuRenderer renderer;
+    return renderer;
+}
+
+struct Parity {
+    double coverage_mismatch;  // fraction of pixels covered by CPU
+    double uv_within;          // fraction of jointly covered pixels within 0.05 texel
+    double psnr;
+};
+
+Parity parity(const Frame& cpu, const Frame& gpu_frame, glm::vec2 texels) {
+    std::int64_t covered = 0, mismatch = 0, both = 0, close = 0;
+    double squared = 0.0;
+    const ImageF a = color_for_display(cpu);
+    const ImageF b = color_for_display(gpu_frame);
+    for (std::size_t i = 0; i < cpu.mask.size(); ++i) {
+        covered += cpu.mask[i] > 0.5f;
+        const bool in_a = cpu.mask[i] > 0.5f;
+        const bool in_b = gpu_frame.mask[i] > 0.5f;
+        mismatch += in_a != in_b;
+        if (in_a && in_b) {
+            ++both;
+            const glm::vec2 d(cpu.u[i] - gpu_frame.u[i], cpu.v[i] - gpu_frame.v[i]);
+            const glm::vec2 wrapped = d - glm::round(d);  // the texture repeats
+            close += glm::length(wrapped * texels) <= 0.05f;
+        }
+    }
+    for (std::size_t i = 0; i < a.samples.size(); ++i) {
+        const double e = double(a.samples[i]) - double(b.samples[i]);
+        squared += e * e;
+    }
+    const double mse = squared / double(a.samples.size());
+    return {covered ? double(mismatch) / double(covered) : 0.0,
+            both ? double(close) / double(both) : 1.0,
+            mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : 99.0};
+}
+
+TEST(GpuParity, EveryTechniqueOnEveryMesh) {
+    std::printf("GPU: %s\n", gpu().renderer().c_str());
+    for (const std::string& mesh : mesh_names()) {
+        SceneDescription d;
+        d.mesh = mesh;
+        d.material.builtin_size = 128;
+        d.width = 160;
+        d.height = 90;
+        d.camera.pitch_deg = 25.0f;
+        Scene scene = build_scene(d);
+        const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        for (const TechniqueInfo& t : shader_techniques()) {
+            scene.description.technique = t.id;
+            const Frame cpu = render_cpu(scene);
+            const Frame g = gpu().render(scene);
+            const Parity p = parity(cpu, g, texels);
+            const std::string where = mesh + "/" + t.name;
+            std::printf("%-24s coverage mismatch %.4f  uv within 0.05 texel %.4f  PSNR %.1f dB\n",
+                        where.c_str(), p.coverage_mismatch, p.uv_within, p.psnr);
+            EXPECT_LE(p.coverage_mismatch, 0.005) << where;
+            EXPECT_GE(p.uv_within, 0.99) << where;
+            EXPECT_GE(p.psnr, 40.0) << where;
+        }
+    }
+}
+
+TEST(GpuProgram, CompileErrorsNameTheFileAndLine) {
+    gpu();  // a current context
+    const AssembledGlsl vertex = assemble_glsl("", {"glsl/render.vert"});
+    // An unknown technique function: the error is in the glue's call of it.
+    try {
+        compile_program(vertex, assemble_glsl("#define TECHNIQUE_FUNCTION trace_no_such_one\n",
+                                              {"glsl/render.frag"}));
+        FAIL() << "a call of an undefined function compiled";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("glsl/render.frag:"), std::string::npos) << e.what();
+    }
+    // A typo at the start of a shared file is reported at that file's line 1.
+    AssembledGlsl broken =
+        assemble_glsl("#define TECHNIQUE_FUNCTION trace_pom\n", {"glsl/render.frag"});
+    const auto file = std::find_if(broken.files.begin(), broken.files.end(),
+                                   [](const auto& f) { return f.second == "common/height.glsl"; });
+    ASSERT_NE(file, broken.files.end());
+    std::size_t at = 0;
+    for (int line = 1; line < file->first; ++line) {
+        at = broken.source.find('\n', at) + 1;
+    }
+    broken.source.insert(at, "this is not glsl; ");
+    try {
+        compile_program(vertex, broken);
+        FAIL() << "a broken shared file compiled";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("common/height.glsl:1"), std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace parallax
