@@ -18,3 +18,11 @@ TraceResult trace_result(vec2 uv, float height, int fetches) {
     r.fetches = fetches;
     return r;
 }
+
+// Layer count of the linear searches, interpolated by view angle (Tatarchuk 2006): min_layers
+// looking straight down, max_layers at grazing angles, where the ray crosses more texels.
+int layer_count(vec3 view, TechniqueParams p) {
+    int lo = clamp(p.min_layers, 1, MAX_LAYERS);
+    int hi = clamp(p.max_layers, lo, MAX_LAYERS);
+    return int(mix(float(hi), float(lo), clamp(view.z, 0.0f, 1.0f)) + 0.5f);
+}

@@ -1,11 +1,3 @@
-// Layer count of the linear searches, interpolated by view angle (Tatarchuk 2006): min_layers
-// looking straight down, max_layers at grazing angles, where the ray crosses more texels.
-int layer_count(vec3 view, TechniqueParams p) {
-    int lo = clamp(p.min_layers, 1, MAX_LAYERS);
-    int hi = clamp(p.max_layers, lo, MAX_LAYERS);
-    return int(mix(float(hi), float(lo), clamp(view.z, 0.0f, 1.0f)) + 0.5f);
-}
-
 // `steep`: steep parallax mapping, McGuire & McGuire 2005. March the ray down through n equal
 // layers of height, from the top (D = 1) at uv, and stop at the first sample where the ray is
 // at or below the surface (layer height <= D). The answer is that sample: exact to within one
