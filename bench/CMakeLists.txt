@@ -1,3 +1,7 @@
 add_executable(parallax_bench cpu_render_bench.cpp)
 target_link_libraries(parallax_bench PRIVATE parallax_core benchmark::benchmark)
 parallax_warnings(parallax_bench)
+
+add_executable(parallax_truth_bench truth_bench.cpp)
+target_link_libraries(parallax_truth_bench PRIVATE parallax_core benchmark::benchmark)
+parallax_warnings(parallax_truth_bench)

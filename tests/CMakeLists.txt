@@ -1,5 +1,6 @@
 # One GoogleTest executable per *_test.cpp; the folder gives the CTest label, so a developer can
-# run a subset: ctest -L unit | technique | glsl | render | cli | truth | eval | report | gpu.
+# run a subset: ctest -L unit | technique | glsl | render | cli | truth | eval | report | gpu |
+# view.
 include(GoogleTest)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
@@ -29,3 +30,4 @@ parallax_test_folder(truth truth)
 parallax_test_folder(eval eval)
 parallax_test_folder(report report)
 parallax_test_folder(gpu gpu)
+parallax_test_folder(view view)

@@ -47,6 +47,8 @@ Action add_render_command(CLI::App& app);
 Action add_gallery_command(CLI::App& app);
 Action add_compare_command(CLI::App& app);
 Action add_techniques_command(CLI::App& app);
+Action add_view_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
 
 // Throws parallax::Error when `output` is one of `inputs`, lacks the extension, or its folder
 // is missing; `flag` names the flag in the message.

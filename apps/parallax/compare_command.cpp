@@ -156,7 +156,8 @@ void check_replaceable(const fs::path& target) {
     if (!fs::exists(target, error)) {
         return;
     }
-    if (!fs::is_directory(target) || (!fs::is_empty(target, error) && !is_compare_output(target))) {
+    if (!fs::is_directory(target, error) ||
+        (!fs::is_empty(target, error) && !is_compare_output(target))) {
         throw Error("--out-dir: '" + target.string() +
                     "' exists and is not a parallax compare output");
     }
@@ -173,13 +174,12 @@ class StagingFolder {
   public:
     explicit StagingFolder(const fs::path& target) : target_(target) {
         const fs::path parent = target.parent_path().empty() ? "." : target.parent_path();
-        if (!fs::is_directory(parent)) {
+        std::error_code error;
+        if (!fs::is_directory(parent, error)) {
             throw Error("--out-dir: parent folder '" + parent.string() + "' does not exist");
         }
         check_replaceable(target);
-        target_ = parent / target.filename();
-        path_ = hidden_sibling(target_, "staging");
-        std::error_code error;
+        path_ = hidden_sibling(target, "staging");
         if (!fs::create_directory(path_, error)) {
             throw Error("--out-dir: cannot create a folder in '" + parent.string() +
                         "': " + (error ? error.message() : "it already exists"));
@@ -201,7 +201,7 @@ class StagingFolder {
         check_replaceable(target_);
         std::error_code error;
         fs::path old;
-        if (fs::exists(target_)) {
+        if (fs::exists(target_, error)) {
             old = hidden_sibling(target_, "old");
             fs::rename(target_, old, error);
             if (error) {

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     const parallax::cli::Action gallery = parallax::cli::add_gallery_command(app);
     const parallax::cli::Action compare = parallax::cli::add_compare_command(app);
     const parallax::cli::Action techniques = parallax::cli::add_techniques_command(app);
+    const parallax::cli::Action view = parallax::cli::add_view_command(app);
+    const parallax::cli::Action bench = parallax::cli::add_bench_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -33,6 +35,10 @@ int main(int argc, char** argv) {
             gallery();
         } else if (app.got_subcommand("compare")) {
             compare();
+        } else if (app.got_subcommand("view")) {
+            view();
+        } else if (app.got_subcommand("bench")) {
+            bench();
         } else {
             techniques();
         }

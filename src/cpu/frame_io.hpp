@@ -21,7 +21,7 @@ struct FrameOutputs {
 
 nlohmann::json frame_sidecar(const Scene& scene, const Frame& frame, const FrameOutputs& outputs);
 
-// The colour as 8-bit sRGB, 3 channels (what the PNG holds).
+// The colour sRGB-encoded, 3 float channels (what the PNG holds once clamped and rounded).
 ImageF color_for_display(const Frame& frame);
 
 void write_frame(const Scene& scene, const Frame& frame, const FrameOutputs& outputs);

@@ -17,28 +17,71 @@ namespace {
 
 constexpr int kTargets = 3;  // colour, aov0 (u, v, depth, mask), aov1 (fetches, shadow, ...)
 
-// The GL objects of one frame; released when it goes out of scope.
-struct FrameObjects {
-    GLuint vao = 0, vertices = 0, indices = 0, texture = 0, framebuffer = 0, depth = 0, query = 0;
-    GLuint targets[kTargets] = {};
+// The coarse mesh on the GPU, and what it was made from.
+struct MeshObjects {
+    GLuint vao = 0, vertices = 0, indices = 0;
+    GLsizei index_count = 0;
+    std::string key;
 
-    ~FrameObjects() {
-        glDeleteQueries(1, &query);
-        glDeleteRenderbuffers(1, &depth);
-        glDeleteTextures(kTargets, targets);
-        glDeleteFramebuffers(1, &framebuffer);
-        glDeleteTextures(1, &texture);
+    MeshObjects() = default;
+    MeshObjects(const MeshObjects&) = delete;
+    MeshObjects& operator=(const MeshObjects&) = delete;
+    ~MeshObjects() {
         glDeleteBuffers(1, &indices);
         glDeleteBuffers(1, &vertices);
         glDeleteVertexArrays(1, &vao);
     }
 };
 
-void upload_mesh(const Mesh& mesh, FrameObjects& o) {
-    glGenVertexArrays(1, &o.vao);
-    glBindVertexArray(o.vao);
-    glGenBuffers(1, &o.vertices);
-    glBindBuffer(GL_ARRAY_BUFFER, o.vertices);
+// The material texture on the GPU, and what it was made from.
+struct TextureObject {
+    GLuint texture = 0;
+    std::string key;
+
+    TextureObject() = default;
+    TextureObject(const TextureObject&) = delete;
+    TextureObject& operator=(const TextureObject&) = delete;
+    ~TextureObject() { glDeleteTextures(1, &texture); }
+};
+
+// The framebuffer with the three render targets and a depth buffer.
+struct FramebufferObjects {
+    GLuint framebuffer = 0, depth = 0;
+    GLuint targets[kTargets] = {};
+    int width = 0, height = 0;
+
+    FramebufferObjects() = default;
+    FramebufferObjects(const FramebufferObjects&) = delete;
+    FramebufferObjects& operator=(const FramebufferObjects&) = delete;
+    ~FramebufferObjects() {
+        glDeleteRenderbuffers(1, &depth);
+        glDeleteTextures(kTargets, targets);
+        glDeleteFramebuffers(1, &framebuffer);
+    }
+};
+
+// What build_scene makes the mesh from, and enough of its shape to notice a different mesh.
+std::string mesh_key(const Scene& scene) {
+    return scene.mesh.name + "|" + std::to_string(scene.description.mesh_segments) + "|" +
+           std::to_string(scene.mesh.vertices.size()) + "|" +
+           std::to_string(scene.mesh.triangles.size());
+}
+
+// The material's content and the sampler state and mip chain made from it.
+std::string texture_key(const Scene& scene) {
+    const Texture2D& t = scene.texture;
+    return std::to_string(scene.material.hash) + "|" + std::to_string(t.levels.size()) + "|" +
+           std::to_string(t.levels[0].width) + "x" + std::to_string(t.levels[0].height) + "|" +
+           std::to_string(int(t.wrap)) + std::to_string(int(t.filter)) +
+           std::to_string(int(t.mip_filter));
+}
+
+std::unique_ptr<MeshObjects> upload_mesh(const Mesh& mesh) {
+    auto o = std::make_unique<MeshObjects>();
+    glGenVertexArrays(1, &o->vao);
+    glBindVertexArray(o->vao);
+    glGenBuffers(1, &o->vertices);
+    glBindBuffer(GL_ARRAY_BUFFER, o->vertices);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(Vertex)),
                  mesh.vertices.data(), GL_STATIC_DRAW);
     const auto attribute = [](GLuint index, GLint size, std::size_t offset) {
@@ -52,18 +95,21 @@ void upload_mesh(const Mesh& mesh, FrameObjects& o) {
     attribute(3, 1, offsetof(Vertex, bitangent_sign));
     attribute(4, 2, offsetof(Vertex, uv));
     attribute(5, 1, offsetof(Vertex, uv_scale));
-    glGenBuffers(1, &o.indices);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, o.indices);
+    glGenBuffers(1, &o->indices);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, o->indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.triangles.size() * sizeof(glm::uvec3)),
                  mesh.triangles.data(), GL_STATIC_DRAW);
+    o->index_count = GLsizei(mesh.triangles.size() * 3);
+    return o;
 }
 
 // The CPU's own mip chain, level by level, so both sides sample identical texels; sampler
 // state as in Texture2D (repeat, trilinear).
-void upload_texture(const Texture2D& t, FrameObjects& o) {
-    glGenTextures(1, &o.texture);
+std::unique_ptr<TextureObject> upload_texture(const Texture2D& t) {
+    auto o = std::make_unique<TextureObject>();
+    glGenTextures(1, &o->texture);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, o.texture);
+    glBindTexture(GL_TEXTURE_2D, o->texture);
     const GLsizei levels = GLsizei(t.levels.size());
     glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGBA32F, t.levels[0].width, t.levels[0].height);
     for (GLsizei i = 0; i < levels; ++i) {
@@ -82,31 +128,38 @@ void upload_texture(const Texture2D& t, FrameObjects& o) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, linear ? GL_LINEAR : GL_NEAREST);
+    return o;
 }
 
-void make_framebuffer(int width, int height, FrameObjects& o) {
-    glGenFramebuffers(1, &o.framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, o.framebuffer);
-    glGenTextures(kTargets, o.targets);
+std::unique_ptr<FramebufferObjects> make_framebuffer(int width, int height) {
+    auto o = std::make_unique<FramebufferObjects>();
+    o->width = width;
+    o->height = height;
+    glGenFramebuffers(1, &o->framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, o->framebuffer);
+    glGenTextures(kTargets, o->targets);
     GLenum buffers[kTargets];
     for (int i = 0; i < kTargets; ++i) {
-        glBindTexture(GL_TEXTURE_2D, o.targets[i]);
+        glBindTexture(GL_TEXTURE_2D, o->targets[i]);
         glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, width, height);
+        // A viewer samples the targets texel for texel; no mip levels, so no mip filter.
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D,
-                               o.targets[i], 0);
+                               o->targets[i], 0);
         buffers[i] = GL_COLOR_ATTACHMENT0 + i;
     }
     glDrawBuffers(kTargets, buffers);
-    glGenRenderbuffers(1, &o.depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, o.depth);
+    glGenRenderbuffers(1, &o->depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, o->depth);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, o.depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, o->depth);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         throw Error("the GPU cannot render to three RGBA32F targets of " + std::to_string(width) +
                     "x" + std::to_string(height));
     }
+    return o;
 }
-
 void set_uniforms(GLuint program, const Scene& scene) {
     const SceneDescription& d = scene.description;
     const auto at = [&](const char* name) { return glGetUniformLocation(program, name); };
@@ -161,16 +214,57 @@ std::vector<glm::vec4> read_target(int index, int width, int height) {
 
 }  // namespace
 
-GpuRenderer::GpuRenderer() : context_(std::make_unique<HeadlessGlContext>()) {}
+// What stays on the GPU between draws (GpuRenderer::draw says when each is replaced).
+struct GpuRenderer::GlObjects {
+    std::unique_ptr<MeshObjects> mesh;
+    std::unique_ptr<TextureObject> texture;
+    std::unique_ptr<FramebufferObjects> framebuffer;
+    GLuint query = 0;
+    Targets targets;
+
+    GlObjects() { glGenQueries(1, &query); }
+    ~GlObjects() { glDeleteQueries(1, &query); }
+};
+
+namespace {
+
+// GL_RENDERER and GL_VERSION of the current context.
+std::string renderer_string() {
+    return std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + ", " +
+           reinterpret_cast<const char*>(glGetString(GL_VERSION));
+}
+
+}  // namespace
+
+GpuRenderer::GpuRenderer() : context_(std::make_unique<HeadlessGlContext>()) {
+    renderer_ = context_->renderer();
+    objects_ = std::make_unique<GlObjects>();
+}
+
+GpuRenderer::GpuRenderer(UseCurrentContext) {
+    if (glGetString(GL_VERSION) == nullptr) {
+        throw Error("the GPU renderer needs a current OpenGL context, and there is none");
+    }
+    renderer_ = renderer_string();
+    if (!epoxy_is_desktop_gl() || epoxy_gl_version() < 45) {
+        throw Error("the GPU renderer needs OpenGL 4.5, the current context is " + renderer_);
+    }
+    objects_ = std::make_unique<GlObjects>();
+}
 
 GpuRenderer::~GpuRenderer() {
+    objects_.reset();
     for (const auto& [technique, program] : programs_) {
         glDeleteProgram(program);
     }
 }
 
 const std::string& GpuRenderer::renderer() const {
-    return context_->renderer();
+    return renderer_;
+}
+
+const GpuRenderer::Targets& GpuRenderer::targets() const {
+    return objects_->targets;
 }
 
 unsigned GpuRenderer::program_for(Technique technique) {
@@ -191,16 +285,29 @@ unsigned GpuRenderer::program_for(Technique technique) {
     return program;
 }
 
-void GpuRenderer::render(const Scene& scene, Frame& frame) {
-    const auto start = std::chrono::steady_clock::now();
+double GpuRenderer::draw(const Scene& scene) {
     const SceneDescription& d = scene.description;
     const GLuint program = program_for(d.technique);
-    prepare_frame(frame, scene);
+    GlObjects& o = *objects_;
+    // Replace before upload, so the old and the new copy are never on the GPU together.
+    if (const std::string key = mesh_key(scene); !o.mesh || o.mesh->key != key) {
+        o.mesh.reset();
+        o.mesh = upload_mesh(scene.mesh);
+        o.mesh->key = key;
+    }
+    if (const std::string key = texture_key(scene); !o.texture || o.texture->key != key) {
+        o.texture.reset();
+        o.texture = upload_texture(scene.texture);
+        o.texture->key = key;
+    }
+    if (!o.framebuffer || o.framebuffer->width != d.width || o.framebuffer->height != d.height) {
+        o.framebuffer.reset();
+        o.framebuffer = make_framebuffer(d.width, d.height);
+        o.targets = {o.framebuffer->targets[0], o.framebuffer->targets[1],
+                     o.framebuffer->targets[2], d.width, d.height};
+    }
 
-    FrameObjects o;
-    upload_mesh(scene.mesh, o);
-    upload_texture(scene.texture, o);
-    make_framebuffer(d.width, d.height, o);
+    glBindFramebuffer(GL_FRAMEBUFFER, o.framebuffer->framebuffer);
     glViewport(0, 0, d.width, d.height);
     const GLfloat background[4] = {kBackground[0], kBackground[1], kBackground[2], 0.0f};
     const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
@@ -217,22 +324,31 @@ void GpuRenderer::render(const Scene& scene, Frame& frame) {
 
     glUseProgram(program);
     set_uniforms(program, scene);
-    glBindVertexArray(o.vao);
+    glBindVertexArray(o.mesh->vao);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, o.texture);
-    glGenQueries(1, &o.query);
+    glBindTexture(GL_TEXTURE_2D, o.texture->texture);
     glBeginQuery(GL_TIME_ELAPSED, o.query);
-    glDrawElements(GL_TRIANGLES, GLsizei(scene.mesh.triangles.size() * 3), GL_UNSIGNED_INT,
-                   nullptr);
+    glDrawElements(GL_TRIANGLES, o.mesh->index_count, GL_UNSIGNED_INT, nullptr);
     glEndQuery(GL_TIME_ELAPSED);
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(o.query, GL_QUERY_RESULT, &nanoseconds);
+    if (glGetError() != GL_NO_ERROR) {
+        throw Error("OpenGL reported an error while rendering on " + renderer());
+    }
+    return double(nanoseconds) * 1e-9;
+}
+
+void GpuRenderer::render(const Scene& scene, Frame& frame) {
+    const auto start = std::chrono::steady_clock::now();
+    const SceneDescription& d = scene.description;
+    const double gpu_seconds = draw(scene);
+    prepare_frame(frame, scene);
 
     const std::vector<glm::vec4> color = read_target(0, d.width, d.height);
     const std::vector<glm::vec4> aov0 = read_target(1, d.width, d.height);
     const std::vector<glm::vec4> aov1 = read_target(2, d.width, d.height);
     if (glGetError() != GL_NO_ERROR) {
-        throw Error("OpenGL reported an error while rendering on " + renderer());
+        throw Error("OpenGL reported an error while reading back the frame on " + renderer());
     }
     double shading_fetches = 0.0;
     for (std::size_t i = 0; i < color.size(); ++i) {
@@ -248,7 +364,7 @@ void GpuRenderer::render(const Scene& scene, Frame& frame) {
         shading_fetches += aov1[i].z;
     }
     finish_stats(frame, std::int64_t(shading_fetches));
-    frame.stats.gpu_seconds = double(nanoseconds) * 1e-9;
+    frame.stats.gpu_seconds = gpu_seconds;
     frame.stats.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -2,6 +2,9 @@
 // offscreen framebuffer with multiple render targets (colour; u, v, depth, mask; fetches,
 // shadow), read back into the same Frame. The fragment shader is the shared technique code of
 // shaders/ plus the glue in shaders/glsl/render.{vert,frag}.
+//
+// It runs in its own headless context (the CLI, the tests) or in the context current on the
+// calling thread (the viewer's window), where draw() leaves the targets as textures to display.
 #pragma once
 
 #include <map>
@@ -17,24 +20,56 @@ class HeadlessGlContext;
 
 class GpuRenderer {
   public:
+    // Tag for the constructor that renders into the caller's context.
+    struct UseCurrentContext {};
+
+    // The three RGBA32F render targets as OpenGL texture names, the image's size, rows from the
+    // bottom as GL stores them.
+    struct Targets {
+        unsigned color = 0;  // linear RGB, 1; the background colour where the mesh is absent
+        unsigned aov0 = 0;   // u, v, depth, mask
+        unsigned aov1 = 0;   // technique fetches, shadow, shading fetches, 0
+        int width = 0;
+        int height = 0;
+    };
+
     // Opens a headless context (gl_context.hpp); throws parallax::Error if there is none.
     GpuRenderer();
+    // Uses the OpenGL context current on this thread, which must be 4.5 or later (throws
+    // parallax::Error otherwise) and must stay current until the renderer is destroyed.
+    explicit GpuRenderer(UseCurrentContext);
     ~GpuRenderer();
     GpuRenderer(const GpuRenderer&) = delete;
     GpuRenderer& operator=(const GpuRenderer&) = delete;
 
+    // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile)
+    // Mesa 22.3.6".
     const std::string& renderer() const;
 
-    // Renders `scene` into `frame`. frame.stats.gpu_seconds is the draw's GPU time from a
-    // GL_TIME_ELAPSED query; wall_seconds includes uploads and the read-back.
+    // Draws `scene` into the targets without reading them back; returns the draw's GPU time in
+    // seconds (GL_TIME_ELAPSED query). The mesh, the texture and the framebuffer stay on the GPU
+    // between draws and are replaced only when the scene's mesh (name, segments), material
+    // (hash) or image size change, so a viewer can draw every frame; the cache trusts that the
+    // mesh and texture are what build_scene makes from those. Leaves the targets' framebuffer
+    // bound, with depth test and back-face culling enabled.
+    double draw(const Scene& scene);
+    // The targets of the last draw (all zero before the first).
+    const Targets& targets() const;
+
+    // draw() and read-back into `frame`. frame.stats.gpu_seconds is the draw's GPU time;
+    // wall_seconds includes uploads and the read-back.
     void render(const Scene& scene, Frame& frame);
     Frame render(const Scene& scene);
 
   private:
+    struct GlObjects;
+
     unsigned program_for(Technique technique);
 
-    std::unique_ptr<HeadlessGlContext> context_;
+    std::unique_ptr<HeadlessGlContext> context_;  // none with UseCurrentContext
+    std::string renderer_;
     std::map<Technique, unsigned> programs_;
+    std::unique_ptr<GlObjects> objects_;
 };
 
 }  // namespace parallax

@@ -1,10 +1,10 @@
 // The ground truth (DESIGN.md, "truth"): the really displaced surface, ray traced with Embree 3.
 // The base mesh is tessellated into a micro-mesh (at least one vertex per texel by default),
-// each vertex displaced along the interpolated normal by -(1 - D) * depth_scale (bilinear D,
-// docs/conventions.md), and one primary ray per pixel centre is traced through it, plus a
-// shadow ray from each hit towards the light. Hits are shaded with the same shared shading
-// function as every technique, at the hit's uv, so truth and a technique differ only where
-// their intersections (uv, coverage) and shadows differ.
+// each vertex displaced along the interpolated normal by -(1 - D) * depth_scale * uv_scale
+// world units (bilinear D, docs/conventions.md, docs/truth.md), and one primary ray per pixel
+// centre is traced through it, plus a shadow ray from each hit towards the light. Hits are
+// shaded with the same shared shading function as every technique, at the hit's uv, so truth
+// and a technique differ only where their intersections (uv, coverage) and shadows differ.
 #pragma once
 
 #include <cstdint>
@@ -23,19 +23,20 @@ struct TruthOptions {
 // Embree BVH. It does not depend on the camera, light or image size: build it once and render
 // many views of the same surface.
 class TruthScene {
-public:
+  public:
     TruthScene(const Scene& scene, const TruthOptions& options = {});
     ~TruthScene();
     TruthScene(const TruthScene&) = delete;
     TruthScene& operator=(const TruthScene&) = delete;
 
     std::int64_t triangle_count() const;
-    double build_seconds() const;  // tessellation + displacement + BVH build, wall time
+    double build_seconds() const;       // tessellation + displacement + BVH build, wall time
+    std::int64_t memory_bytes() const;  // micro-mesh buffers + Embree's allocations (BVH)
 
     struct Impl;
     const Impl& impl() const { return *impl_; }
 
-private:
+  private:
     std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,169 @@
+#include "view_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+
+#include <imgui.h>
+
+#include "core/mesh.hpp"
+#include "core/procedural_materials.hpp"
+#include "core/shared_types.hpp"
+
+namespace parallax::cli {
+namespace {
+
+// The slider's range; --depth-scale accepts up to 10, and such a value shows (and sticks)
+// until the slider is moved, but shells deeper than this are mostly artefacts at any angle.
+constexpr float kMaxDepthScaleSlider = 0.25f;
+constexpr float kItemWidth = 180.0f;  // pixels: sliders and pickers, and the colour bar
+constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;  // also for Ctrl+click typing
+
+glm::vec3 light_direction(float azimuth_deg, float elevation_deg) {
+    const float a = glm::radians(azimuth_deg);
+    const float e = glm::radians(elevation_deg);
+    return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+}
+
+bool picker(const char* label, const std::vector<std::string>& items, int& selected) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, items[std::size_t(selected)].c_str())) {
+        for (int i = 0; i < int(items.size()); ++i) {
+            if (ImGui::Selectable(items[std::size_t(i)].c_str(), i == selected) && i != selected) {
+                selected = i;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+void technique_picker(Technique& technique) {
+    if (ImGui::BeginCombo("technique", technique_info(technique).name)) {
+        for (const TechniqueInfo& t : shader_techniques()) {
+            if (ImGui::Selectable(t.name, t.id == technique)) {
+                technique = t.id;
+            }
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s: %s", t.paper, t.description);
+            }
+        }
+        ImGui::EndCombo();
+    }
+}
+
+// Layer counts keep min <= max (validate()), whichever slider moves.
+void parameter_sliders(SceneDescription& s) {
+    ImGui::SliderFloat("depth scale", &s.depth_scale, 0.0f, kMaxDepthScaleSlider, "%.3f uv",
+                       kClamp);
+    const ImGuiSliderFlags layers = kClamp | ImGuiSliderFlags_Logarithmic;
+    if (ImGui::SliderInt("min layers", &s.min_layers, 1, shader::MAX_LAYERS, "%d", layers)) {
+        s.max_layers = std::max(s.max_layers, s.min_layers);
+    }
+    if (ImGui::SliderInt("max layers", &s.max_layers, 1, shader::MAX_LAYERS, "%d", layers)) {
+        s.min_layers = std::min(s.min_layers, s.max_layers);
+    }
+    ImGui::SliderInt("iterations", &s.iterations, 1, shader::MAX_SLOPE_ITERATIONS, "%d", kClamp);
+}
+
+// Moving either slider makes the light directional (a point light has no single direction).
+void light_sliders(ViewSettings& v) {
+    bool changed = ImGui::SliderFloat("light azimuth", &v.light_azimuth_deg, -180.0f, 180.0f,
+                                      "%.0f deg", kClamp);
+    changed |= ImGui::SliderFloat("light elevation", &v.light_elevation_deg, -90.0f, 90.0f,
+                                  "%.0f deg", kClamp);
+    if (changed) {
+        v.scene.light.kind = Light::Kind::directional;
+        v.scene.light.vector = light_direction(v.light_azimuth_deg, v.light_elevation_deg);
+    }
+}
+
+// The heat map's colour bar with its range: 0 fetches at the left, max layers at the right.
+void fetch_legend(unsigned texture, int heat_max) {
+    const float left = ImGui::GetCursorPosX();
+    ImGui::Image(reinterpret_cast<ImTextureID>(std::intptr_t(texture)), ImVec2(kItemWidth, 12.0f));
+    ImGui::TextUnformatted("0");
+    const std::string top = std::to_string(heat_max) + "+";
+    ImGui::SameLine(left + kItemWidth - ImGui::CalcTextSize(top.c_str()).x);
+    ImGui::TextUnformatted(top.c_str());
+    ImGui::TextDisabled("technique fetches per pixel");
+}
+
+}  // namespace
+
+ViewSettings initial_view_settings(const SceneDescription& scene) {
+    ViewSettings v;
+    v.scene = scene;
+    for (const std::string& name : builtin_material_names()) {
+        MaterialSource source;
+        source.builtin = name;
+        source.builtin_size = scene.material.builtin_size;
+        if (scene.material.albedo.empty() && name == scene.material.builtin) {
+            v.material = int(v.materials.size());
+        }
+        v.materials.push_back(source);
+        v.material_labels.push_back(name);
+    }
+    if (!scene.material.albedo.empty()) {
+        v.material = int(v.materials.size());
+        v.materials.push_back(scene.material);
+        std::string label = std::filesystem::path(scene.material.albedo).filename().string();
+        if (!scene.material.height.empty()) {
+            label += " + " + std::filesystem::path(scene.material.height).filename().string();
+        }
+        v.material_labels.push_back(label);
+    }
+    // A directional light's vector is its direction; a point light's, its position, which is
+    // its direction seen from the origin, where the meshes are centred.
+    const glm::vec3 towards = scene.light.vector;
+    const float length = glm::length(towards);
+    const glm::vec3 d = length > 0.0f ? towards / length : glm::vec3(0.0f, 1.0f, 0.0f);
+    v.light_azimuth_deg = glm::degrees(std::atan2(d.x, d.z));
+    v.light_elevation_deg = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
+    return v;
+}
+
+bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_collapsed) {
+    SceneDescription& s = settings.scene;
+    ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(start_collapsed, ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("parallax", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        return false;
+    }
+    ImGui::PushItemWidth(kItemWidth);
+    technique_picker(s.technique);
+    parameter_sliders(s);
+    light_sliders(settings);
+
+    const std::vector<std::string> meshes = mesh_names();
+    int mesh = int(std::find(meshes.begin(), meshes.end(), s.mesh) - meshes.begin());
+    bool surface_changed = false;
+    if (mesh < int(meshes.size()) && picker("mesh", meshes, mesh)) {
+        s.mesh = meshes[std::size_t(mesh)];
+        surface_changed = true;
+    }
+    if (picker("material", settings.material_labels, settings.material)) {
+        s.material = settings.materials[std::size_t(settings.material)];
+        surface_changed = true;
+    }
+    ImGui::Checkbox("fetches per pixel", &settings.show_fetches);
+    if (settings.show_fetches) {
+        fetch_legend(status.legend_texture, s.max_layers);
+    }
+    ImGui::PopItemWidth();
+
+    ImGui::Separator();
+    ImGui::Text("camera %.0f,%.0f,%.2f", double(s.camera.yaw_deg), double(s.camera.pitch_deg),
+                double(s.camera.distance));
+    ImGui::Text("GPU %.2f ms, frame %.1f ms", status.gpu_ms, status.frame_ms);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + kItemWidth * 1.6f);
+    ImGui::TextUnformatted(status.renderer.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+    return surface_changed;
+}
+
+}  // namespace parallax::cli

@@ -1,0 +1,40 @@
+// The viewer's panel (Dear ImGui): what it edits (the scene's technique, parameters, light,
+// mesh and material, and the debug view) and what it reports (GL renderer, GPU time).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace parallax::cli {
+
+struct ViewSettings {
+    SceneDescription scene;  // the renderer draws this every frame (its size follows the window)
+    // The material picker: the built-in materials, then the scene's material file if it has one.
+    std::vector<MaterialSource> materials;
+    std::vector<std::string> material_labels;
+    int material = 0;
+    // Of the light direction, kept here because at 90 degrees elevation the direction alone
+    // forgets the azimuth the slider was at.
+    float light_azimuth_deg = 0.0f;
+    float light_elevation_deg = 0.0f;
+    bool show_fetches = false;  // the debug view: technique fetches per pixel as a heat map
+};
+
+// The panel's initial state for `scene`: its material selected, its light's direction (a point
+// light's as seen from the origin).
+ViewSettings initial_view_settings(const SceneDescription& scene);
+
+struct PanelStatus {
+    const std::string& renderer;  // GL_RENDERER, GL_VERSION
+    double gpu_ms;                // the last draw's GPU time (GL timer query)
+    double frame_ms;              // wall time of the last frame, panel and display included
+    unsigned legend_texture;      // ViewDisplay::legend_texture()
+};
+
+// Builds the panel for this frame and applies its edits to `settings`. Returns true when the
+// mesh or the material changed, so the scene must be built again.
+bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_collapsed);
+
+}  // namespace parallax::cli

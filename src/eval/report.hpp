@@ -1,0 +1,50 @@
+// The outputs of `parallax compare` from a finished sweep (docs/compare.md): results.csv (one
+// row per technique frame), results.json (the sweep spec, the rows and the per-variant
+// summary) and report/index.html, a self-contained page (inline CSS and SVG, no scripts, only
+// relative links to the sweep's own images and animations).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "eval/sweep.hpp"
+
+namespace parallax {
+
+// "generator" of results.json: how `compare` recognises a folder it may replace.
+inline constexpr const char* kCompareGenerator = "parallax compare";
+
+// One technique variant aggregated over the views of the sweep: the mean over views of each
+// per-frame metric (the uv metrics over views where both frames cover some pixel).
+struct VariantSummary {
+    std::string technique;
+    std::string parameter;
+    int views = 0;
+    double uv_mean = 0.0;
+    double uv_p95 = 0.0;
+    double uv_over_1_texel = 0.0;
+    double coverage_mismatch = 0.0;
+    double color_psnr = 0.0;
+    double color_ssim = 0.0;
+    double mean_fetches = 0.0;
+    double ms = 0.0;
+    bool pareto = false;  // no other variant has both fewer fetches and less uv error
+};
+
+// Sorted by mean uv error, best first.
+std::vector<VariantSummary> summarize(const std::vector<SweepRow>& rows);
+
+// Writes out_dir/results.csv, out_dir/results.json and out_dir/report/index.html, each
+// atomically; the images and animations the sweep wrote into out_dir/report/ must be there.
+void write_report(const std::filesystem::path& out_dir, const SweepSpec& spec,
+                  const SweepResult& result);
+
+// The parts, for tests and other front ends.
+std::string results_csv(const std::vector<SweepRow>& rows);
+nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result);
+std::string report_html(const SweepSpec& spec, const SweepResult& result);
+
+}  // namespace parallax

@@ -1,0 +1,420 @@
+#include "eval/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "core/animation.hpp"
+#include "core/error.hpp"
+#include "core/image_io.hpp"
+#include "core/mesh.hpp"
+#include "core/procedural_materials.hpp"
+#include "core/scene.hpp"
+#include "cpu/cpu_renderer.hpp"
+#include "cpu/frame_io.hpp"
+#include "eval/heatmap.hpp"
+#include "truth/truth_renderer.hpp"
+
+namespace parallax {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The animated scene: the first material on the first mesh, seen from this elevation, with the
+// yaw swinging this far either side of the sweep's yaw (a sine, so the loop has no seam).
+constexpr float kShowcaseElevation = 30.0f;
+constexpr float kOrbitSwingDegrees = 30.0f;
+constexpr int kAnimationFrameMs = 80;
+constexpr int kMaxAnimationFrames = 1000;
+
+std::vector<Technique> shared_techniques() {
+    std::vector<Technique> techniques;
+    for (const TechniqueInfo& t : shader_techniques()) {
+        techniques.push_back(t.id);
+    }
+    return techniques;
+}
+
+bool uses_layers(Technique t) {
+    return t == Technique::steep || t == Technique::pom;
+}
+
+bool uses_iterations(Technique t) {
+    return t == Technique::parallax_slope;
+}
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string degrees(float elevation) {
+    return fmt::format("{:g}\u00b0", elevation);
+}
+
+template <class T>
+void check_unique(const std::vector<T>& values, const char* flag) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (std::find(values.begin(), values.begin() + i, values[i]) != values.begin() + i) {
+            throw Error(fmt::format("{}: '{}' appears more than once", flag, values[i]));
+        }
+    }
+}
+
+void check_names(const std::vector<std::string>& values, const std::vector<std::string>& valid,
+                 const char* flag, const char* what) {
+    if (values.empty()) {
+        throw Error(fmt::format("{}: the sweep needs at least one {} (one of: {})", flag, what,
+                                fmt::join(valid, ", ")));
+    }
+    for (const std::string& v : values) {
+        if (std::find(valid.begin(), valid.end(), v) == valid.end()) {
+            throw Error(fmt::format("{}: unknown {} '{}' (expected one of: {})", flag, what, v,
+                                    fmt::join(valid, ", ")));
+        }
+    }
+    check_unique(values, flag);
+}
+
+void check_counts(const std::vector<int>& values, int max, const char* flag, bool needed,
+                  const char* users) {
+    if (needed && values.empty()) {
+        throw Error(fmt::format("{}: the sweep needs at least one value for {}", flag, users));
+    }
+    for (const int v : values) {
+        if (v < 1 || v > max) {
+            throw Error(fmt::format("{}: expected integers in [1, {}], got {}", flag, max, v));
+        }
+    }
+    check_unique(values, flag);
+}
+
+// The scene of one view; the technique and its parameter are set per variant.
+SceneDescription view_description(const SweepSpec& spec, const std::string& material,
+                                  const std::string& mesh, float elevation) {
+    SceneDescription d;
+    d.material.builtin = material;
+    d.material.builtin_size = spec.material_size;
+    d.mesh = mesh;
+    d.depth_scale = spec.depth_scale;
+    d.width = spec.width;
+    d.height = spec.height;
+    d.camera.yaw_deg = spec.yaw;
+    d.camera.pitch_deg = elevation;
+    d.camera.distance = spec.distance;
+    return d;
+}
+
+void set_variant(SceneDescription& d, const SweepVariant& v) {
+    d.technique = v.technique;
+    if (v.layers > 0) {
+        d.min_layers = d.max_layers = v.layers;
+    }
+    if (v.iterations > 0) {
+        d.iterations = v.iterations;
+    }
+}
+
+// "bricks_sphere_e15": the prefix of every image of one view.
+std::string view_stem(const std::string& material, const std::string& mesh, float elevation) {
+    return fmt::format("{}_{}_e{:g}", material, mesh, elevation);
+}
+
+std::string variant_stem(const SweepVariant& v) {
+    std::string parameter = v.parameter;
+    std::erase(parameter, '=');
+    return std::string(technique_info(v.technique).name) +
+           (parameter.empty() ? "" : "_" + parameter);
+}
+
+// One self-overwriting status line: "[ 37/420] pom layers=32 bricks/sphere 15°  ETA 12 s".
+class ProgressLine {
+  public:
+    ProgressLine(std::FILE* out, int total) : out_(out), total_(total) {}
+    ~ProgressLine() { clear(); }
+    ProgressLine(const ProgressLine&) = delete;
+    ProgressLine& operator=(const ProgressLine&) = delete;
+
+    // Announces the next step; the ETA assumes the remaining steps take the average so far.
+    void step(const std::string& what) { show(what, started_++); }
+    // Announces work that is not a step of its own (a truth build).
+    void note(const std::string& what) { show(what, started_); }
+
+    void clear() {
+        if (out_ && width_ > 0) {
+            std::fprintf(out_, "\r%*s\r", width_, "");
+            std::fflush(out_);
+            width_ = 0;
+        }
+    }
+
+  private:
+    void show(const std::string& what, int done) {
+        if (!out_) {
+            return;
+        }
+        const int digits = int(std::to_string(total_).size());
+        std::string line =
+            fmt::format("[{:>{}}/{}] {}", std::min(done + 1, total_), digits, total_, what);
+        if (done > 0) {
+            const double eta = seconds_since(start_) / done * (total_ - done);
+            line += fmt::format("  ETA {:.0f} s", eta);
+        }
+        const int width = int(line.size());
+        std::fprintf(out_, "\r%-*s", std::max(width, width_), line.c_str());
+        std::fflush(out_);
+        width_ = std::max(width, width_);
+    }
+
+    std::FILE* out_;
+    int total_;
+    int started_ = 0;
+    int width_ = 0;
+    Clock::time_point start_ = Clock::now();
+};
+
+// For the animation: the technique's variant with its largest parameter value (the best it
+// can do in the sweep), or its only variant.
+std::vector<SweepVariant> representative_variants(const SweepSpec& spec,
+                                                  const std::vector<SweepVariant>& variants) {
+    std::vector<SweepVariant> chosen;
+    for (const Technique t : spec.techniques) {
+        const SweepVariant* best = nullptr;
+        for (const SweepVariant& v : variants) {
+            if (v.technique == t &&
+                (!best || v.layers + v.iterations > best->layers + best->iterations)) {
+                best = &v;
+            }
+        }
+        chosen.push_back(*best);
+    }
+    return chosen;
+}
+
+// The orbit: frame i of n looks from yaw + swing * sin(2 pi i / n).
+template <class Render>
+void render_orbit(Scene& scene, const SweepSpec& spec, const std::filesystem::path& file,
+                  const std::string& label, ProgressLine& progress, Render render) {
+    std::vector<ImageF> frames;
+    for (int i = 0; i < spec.animation_frames; ++i) {
+        progress.step(fmt::format("animation {} frame {}", label, i + 1));
+        const float phase =
+            2.0f * std::numbers::pi_v<float> * float(i) / float(spec.animation_frames);
+        scene.description.camera.yaw_deg = spec.yaw + kOrbitSwingDegrees * std::sin(phase);
+        frames.push_back(color_for_display(render(scene)));
+    }
+    save_animated_webp(file, frames, kAnimationFrameMs);
+}
+
+void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& spec,
+                       const std::vector<SweepVariant>& variants,
+                       const std::filesystem::path& anim_dir, ProgressLine& progress,
+                       SweepResult& result) {
+    scene.description.width = spec.animation_width;
+    scene.description.height = spec.animation_height;
+    scene.description.camera.pitch_deg = kShowcaseElevation;
+    render_orbit(scene, spec, anim_dir / "truth.webp", "truth", progress,
+                 [&](const Scene& s) { return render_truth(s, truth); });
+    result.animations.push_back({"truth", "", "truth.webp"});
+    for (const SweepVariant& v : representative_variants(spec, variants)) {
+        set_variant(scene.description, v);
+        const std::string file = variant_stem(v) + ".webp";
+        const std::string name = technique_info(v.technique).name;
+        render_orbit(scene, spec, anim_dir / file, variant_name(name, v.parameter), progress,
+                     [](const Scene& s) { return render_cpu(s); });
+        result.animations.push_back({name, v.parameter, file});
+    }
+}
+
+}  // namespace
+
+SweepSpec quick_sweep() {
+    SweepSpec s;
+    s.techniques = shared_techniques();
+    s.materials = {"bricks", "spikes"};
+    s.meshes = {"plane", "sphere"};
+    s.elevations = {90, 60, 30, 15, 5};
+    s.layers = {8, 32};
+    s.iterations = {1, 4};
+    s.width = 320;
+    s.height = 180;
+    s.material_size = 128;
+    s.animation_frames = 24;
+    return s;
+}
+
+SweepSpec full_sweep() {
+    SweepSpec s;
+    s.techniques = shared_techniques();
+    s.materials = builtin_material_names();
+    s.meshes = mesh_names();
+    s.elevations = {90, 60, 30, 15, 5};
+    s.layers = {8, 16, 32, 64};
+    s.iterations = {1, 2, 4, 8};
+    s.width = 640;
+    s.height = 360;
+    s.material_size = 256;
+    s.animation_frames = 48;
+    return s;
+}
+
+void validate(const SweepSpec& s) {
+    if (s.techniques.empty()) {
+        throw Error("--techniques: the sweep needs at least one technique (one of: " +
+                    technique_names() + ")");
+    }
+    for (const Technique t : s.techniques) {
+        if (!technique_info(t).shared_shader) {
+            throw Error(fmt::format(
+                "--techniques: '{}' is the reference every technique is measured against, not "
+                "one of them",
+                technique_info(t).name));
+        }
+    }
+    std::vector<std::string> technique_list;
+    for (const Technique t : s.techniques) {
+        technique_list.push_back(technique_info(t).name);
+    }
+    check_unique(technique_list, "--techniques");
+    check_names(s.materials, builtin_material_names(), "--materials", "built-in material");
+    check_names(s.meshes, mesh_names(), "--meshes", "mesh");
+    if (s.elevations.empty()) {
+        throw Error("--elevations: the sweep needs at least one elevation in (0, 90] degrees");
+    }
+    for (const float e : s.elevations) {
+        if (!(e > 0.0f && e <= 90.0f)) {
+            throw Error(fmt::format("--elevations: expected degrees in (0, 90], got {:g}", e));
+        }
+    }
+    check_unique(s.elevations, "--elevations");
+    const auto any = [&](bool (*uses)(Technique)) {
+        return std::any_of(s.techniques.begin(), s.techniques.end(), uses);
+    };
+    check_counts(s.layers, shader::MAX_LAYERS, "--layers", any(uses_layers), "steep and pom");
+    check_counts(s.iterations, shader::MAX_SLOPE_ITERATIONS, "--iterations", any(uses_iterations),
+                 "parallax-slope");
+    if (!(std::isfinite(s.yaw))) {
+        throw Error("--yaw: expected a finite number of degrees");
+    }
+    if (!(std::isfinite(s.distance) && s.distance > 0.0f)) {
+        throw Error(fmt::format("--distance: expected a positive number, got {:g}", s.distance));
+    }
+    if (s.animation_frames < 0 || s.animation_frames > kMaxAnimationFrames) {
+        throw Error(fmt::format("--animation-frames: expected an integer in [0, {}], got {}",
+                                kMaxAnimationFrames, s.animation_frames));
+    }
+    // Size, depth scale and material size: the scene's own checks, which name the same flags.
+    parallax::validate(view_description(s, s.materials[0], s.meshes[0], s.elevations[0]));
+}
+
+nlohmann::json sweep_to_json(const SweepSpec& s) {
+    std::vector<std::string> techniques;
+    for (const Technique t : s.techniques) {
+        techniques.push_back(technique_info(t).name);
+    }
+    return {{"techniques", techniques},
+            {"materials", s.materials},
+            {"meshes", s.meshes},
+            {"elevations", s.elevations},
+            {"layers", s.layers},
+            {"iterations", s.iterations},
+            {"size", {s.width, s.height}},
+            {"yaw", s.yaw},
+            {"distance", s.distance},
+            {"depth_scale", s.depth_scale},
+            {"material_size", s.material_size},
+            {"animation_frames", s.animation_frames},
+            {"animation_size", {s.animation_width, s.animation_height}}};
+}
+
+std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
+    std::vector<SweepVariant> variants;
+    for (const Technique t : spec.techniques) {
+        if (uses_layers(t)) {
+            for (const int n : spec.layers) {
+                variants.push_back({t, n, 0, "layers=" + std::to_string(n)});
+            }
+        } else if (uses_iterations(t)) {
+            for (const int n : spec.iterations) {
+                variants.push_back({t, 0, n, "iterations=" + std::to_string(n)});
+            }
+        } else {
+            variants.push_back({t, 0, 0, ""});
+        }
+    }
+    return variants;
+}
+
+std::string variant_name(const std::string& technique, const std::string& parameter) {
+    return parameter.empty() ? technique : technique + " " + parameter;
+}
+
+SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report_dir,
+                      std::FILE* progress_out) {
+    validate(spec);
+    const Clock::time_point start = Clock::now();
+    const std::filesystem::path image_dir = report_dir / "images";
+    const std::filesystem::path anim_dir = report_dir / "anim";
+    std::filesystem::create_directories(image_dir);
+    if (spec.animation_frames > 0) {
+        std::filesystem::create_directories(anim_dir);
+    }
+    const std::vector<SweepVariant> variants = sweep_variants(spec);
+    const int views = int(spec.materials.size() * spec.meshes.size() * spec.elevations.size());
+    const int animation_steps = spec.animation_frames * int(spec.techniques.size() + 1);
+    ProgressLine progress(progress_out, views * int(variants.size() + 1) + animation_steps);
+
+    SweepResult result;
+    result.showcase = spec.materials[0] + "/" + spec.meshes[0] + " " + degrees(kShowcaseElevation);
+    for (const std::string& material : spec.materials) {
+        for (const std::string& mesh : spec.meshes) {
+            const std::string surface = material + "/" + mesh;
+            progress.note("building truth " + surface);
+            Scene scene = build_scene(view_description(spec, material, mesh, spec.elevations[0]));
+            const Clock::time_point build_start = Clock::now();
+            const TruthScene truth(scene);
+            result.truth_build_seconds += seconds_since(build_start);
+            const glm::ivec2 texels(scene.material.rgba.width, scene.material.rgba.height);
+
+            for (const float elevation : spec.elevations) {
+                const std::string view = surface + " " + degrees(elevation);
+                const std::string stem = view_stem(material, mesh, elevation);
+                scene.description = view_description(spec, material, mesh, elevation);
+                progress.step("truth " + view);
+                const Frame truth_frame = render_truth(scene, truth);
+                const std::string truth_image = stem + "_truth.png";
+                save_png(image_dir / truth_image, color_for_display(truth_frame));
+
+                for (const SweepVariant& v : variants) {
+                    const std::string name = technique_info(v.technique).name;
+                    progress.step(variant_name(name, v.parameter) + " " + view);
+                    set_variant(scene.description, v);
+                    const Frame frame = render_cpu(scene);
+                    PixelErrors errors;
+                    SweepRow row{material,
+                                 mesh,
+                                 elevation,
+                                 name,
+                                 v.parameter,
+                                 compare_frames(frame, truth_frame, texels, &errors),
+                                 stem + "_" + variant_stem(v) + ".png",
+                                 truth_image,
+                                 stem + "_" + variant_stem(v) + "_heat.png"};
+                    save_png(image_dir / row.image, color_for_display(frame));
+                    save_png(image_dir / row.heatmap_image, uv_error_heatmap(errors));
+                    result.rows.push_back(std::move(row));
+                }
+            }
+            if (spec.animation_frames > 0 && result.animations.empty()) {
+                render_animations(scene, truth, spec, variants, anim_dir, progress, result);
+            }
+        }
+    }
+    progress.clear();
+    result.total_seconds = seconds_since(start);
+    return result;
+}
+
+}  // namespace parallax

@@ -1,0 +1,98 @@
+// The evaluation sweep of `parallax compare` (issue 3): every chosen technique, at every value of
+// its parameter, on every material, mesh and camera elevation, measured against the ray-traced
+// truth of the same view. The runner writes each frame's PNG and uv-error heat map as it goes
+// and returns one row of metrics per technique frame; src/eval/report.hpp turns the rows into
+// results.csv, results.json and an HTML report.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/techniques.hpp"
+#include "eval/metrics.hpp"
+
+namespace parallax {
+
+struct SweepSpec {
+    std::vector<Technique> techniques;   // shared-shader techniques only: truth is the reference
+    std::vector<std::string> materials;  // built-in material names
+    std::vector<std::string> meshes;
+    std::vector<float> elevations;  // camera pitch above the xz-plane, degrees in (0, 90]
+    std::vector<int> layers;        // steep, pom: each value sets both min and max layers
+    std::vector<int> iterations;    // parallax-slope
+    int width = 320;
+    int height = 180;
+    float yaw = 30.0f;  // camera azimuth, degrees (docs/conventions.md, OrbitCamera)
+    float distance = 3.2f;
+    float depth_scale = 0.05f;  // uv units
+    int material_size = 128;    // texels per side of each built-in material
+    int animation_frames = 0;   // orbit animation length; 0: none
+    int animation_width = 240;
+    int animation_height = 135;
+};
+
+// Small enough for CI and the README's main job (docs/compare.md has its measured time).
+SweepSpec quick_sweep();
+// The issue's sweep: every material and mesh, the full parameter ranges.
+SweepSpec full_sweep();
+
+// Throws parallax::Error naming the `compare` flag at fault: an empty axis that the chosen
+// techniques use, truth or a repeated value in a list, an unknown material or mesh, an
+// elevation outside (0, 90], or a size, depth or count out of range.
+void validate(const SweepSpec& spec);
+nlohmann::json sweep_to_json(const SweepSpec& spec);
+
+// One technique at one value of its parameter; `parameter` is "layers=32", "iterations=4" or
+// "" for techniques without one.
+struct SweepVariant {
+    Technique technique;
+    int layers = 0;
+    int iterations = 0;
+    std::string parameter;
+};
+// Every variant of the sweep in a stable order: techniques as given, parameter values as given.
+std::vector<SweepVariant> sweep_variants(const SweepSpec& spec);
+// "pom layers=32", or "bump" for a technique without a parameter.
+std::string variant_name(const std::string& technique, const std::string& parameter);
+
+// One technique frame measured against its view's truth frame. File names are in the report's
+// images/ folder.
+struct SweepRow {
+    std::string material;
+    std::string mesh;
+    float elevation = 0.0f;
+    std::string technique;  // registry name
+    std::string parameter;  // as SweepVariant::parameter
+    FrameMetrics metrics;
+    std::string image;
+    std::string truth_image;
+    std::string heatmap_image;
+};
+
+// An orbit animation of the showcase scene, a file in the report's anim/ folder.
+struct SweepAnimation {
+    std::string technique;  // registry name, or "truth"
+    std::string parameter;
+    std::string file;
+};
+
+struct SweepResult {
+    std::vector<SweepRow> rows;              // in sweep order: material, mesh, elevation, variant
+    std::vector<SweepAnimation> animations;  // truth first; empty when animation_frames is 0
+    std::string showcase;                    // "bricks/plane 30°": the animated scene
+    double truth_build_seconds = 0.0;        // all TruthScene builds together
+    double total_seconds = 0.0;
+};
+
+// Runs the sweep, writing images into report_dir/images/ and animations into report_dir/anim/
+// (both created). One TruthScene per material and mesh serves all its views and the animation;
+// one truth frame per view serves every variant. Progress goes to `progress` as one
+// self-overwriting line (nullptr: silent), cleared at the end and on failure.
+SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report_dir,
+                      std::FILE* progress);
+
+}  // namespace parallax

@@ -1,0 +1,83 @@
+#include "truth/embree_bvh.hpp"
+
+#include "core/error.hpp"
+
+namespace parallax {
+namespace {
+
+// MEDIUM: Embree's binned SAH builder. HIGH (spatial splits) measured the same build time and
+// ray speed on the plane's 2.1M micro-triangles: they are small and about equal in size, the
+// case splits do not help. docs/truth.md has the measurements.
+constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
+
+// Robust: watertight triangle tests, so rays cannot slip between micro-triangles through the
+// shared edges the micro-mesh makes bit-identical. Compact: leaves that index the shared vertex
+// buffer instead of copying the triangles, half the resident memory (the sphere at 512: 0.54
+// instead of 1.09 GB, the whole process) for about 15 % slower rays.
+const RTCSceneFlags kSceneFlags = RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT;
+
+}  // namespace
+
+void EmbreeBvh::on_error(void* self, RTCError code, const char* message) {
+    auto* bvh = static_cast<EmbreeBvh*>(self);
+    bvh->last_error_ = message != nullptr ? message : "error code " + std::to_string(int(code));
+}
+
+bool EmbreeBvh::on_memory(void* self, ssize_t bytes, bool /*post*/) {
+    static_cast<EmbreeBvh*>(self)->embree_bytes_ += std::int64_t(bytes);
+    return true;  // never refuse an allocation: a failed one is an Embree error, reported
+}
+
+void EmbreeBvh::check(const char* what) const {
+    const RTCError code = rtcGetDeviceError(device_);
+    if (code != RTC_ERROR_NONE) {
+        throw Error(
+            std::string("truth: Embree failed to ") + what + ": " +
+            (last_error_.empty() ? "error code " + std::to_string(int(code)) : last_error_));
+    }
+}
+
+EmbreeBvh::EmbreeBvh(const MicroMesh& mesh) {
+    device_ = rtcNewDevice(nullptr);
+    if (device_ == nullptr) {
+        throw Error("truth: Embree could not create a device (error code " +
+                    std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+    }
+    try {
+        rtcSetDeviceErrorFunction(device_, on_error, this);
+        rtcSetDeviceMemoryMonitorFunction(device_, on_memory, this);
+        scene_ = rtcNewScene(device_);
+        check("create a scene");
+        rtcSetSceneFlags(scene_, kSceneFlags);
+        rtcSetSceneBuildQuality(scene_, kBuildQuality);
+
+        RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+        check("create the triangle geometry");
+        rtcSetGeometryBuildQuality(geometry, kBuildQuality);
+        rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                   mesh.positions.data(), 0, 3 * sizeof(float),
+                                   std::size_t(mesh.vertex_count()));
+        rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   mesh.indices.data(), 0, 3 * sizeof(std::uint32_t),
+                                   std::size_t(mesh.triangle_count()));
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometry(scene_, geometry);  // geometry ID 0
+        rtcReleaseGeometry(geometry);         // the scene holds it now
+        check("set up the micro-mesh geometry");
+        rtcCommitScene(scene_);
+        check("build the BVH");
+    } catch (...) {
+        if (scene_ != nullptr) {
+            rtcReleaseScene(scene_);
+        }
+        rtcReleaseDevice(device_);
+        throw;
+    }
+}
+
+EmbreeBvh::~EmbreeBvh() {
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+}
+
+}  // namespace parallax

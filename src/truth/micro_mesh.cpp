@@ -1,0 +1,362 @@
+#include "truth/micro_mesh.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/error.hpp"
+
+namespace parallax {
+namespace {
+
+// Whether p sorts before q in the canonical order of edge endpoints: lexicographic over the
+// position, then the other varyings (two vertices can share a position: uv seams, poles).
+bool precedes(const Varyings& p, const Varyings& q) {
+    const auto key = [](const Varyings& v) {
+        return std::array<float, 13>{
+            v.world_position.x, v.world_position.y, v.world_position.z, v.uv.x,      v.uv.y,
+            v.normal.x,         v.normal.y,         v.normal.z,         v.tangent.x, v.tangent.y,
+            v.tangent.z,        v.bitangent_sign,   v.uv_scale};
+    };
+    return key(p) < key(q);
+}
+
+// p + (q - p) * t for every varying: unlike p * (1 - t) + q * t it keeps a component that p and
+// q share exactly, so along a uv seam (copies of an edge whose u differs by a whole period)
+// both copies sample the repeat-wrapped height at exactly the same coordinate.
+Varyings lerp(const Varyings& p, const Varyings& q, float t) {
+    Varyings r;
+    r.world_position = p.world_position + (q.world_position - p.world_position) * t;
+    r.normal = p.normal + (q.normal - p.normal) * t;
+    r.tangent = p.tangent + (q.tangent - p.tangent) * t;
+    r.uv = p.uv + (q.uv - p.uv) * t;
+    r.bitangent_sign = p.bitangent_sign + (q.bitangent_sign - p.bitangent_sign) * t;
+    r.uv_scale = p.uv_scale + (q.uv_scale - p.uv_scale) * t;
+    return r;
+}
+
+// The point k / n of the way from p to q (0 <= k <= n), computed from the canonically first
+// endpoint, so the two triangles sharing the edge get bit-identical varyings (no cracks).
+Varyings edge_point(const Varyings& p, const Varyings& q, int k, int n) {
+    if (k == 0) {
+        return p;
+    }
+    if (k == n) {
+        return q;
+    }
+    if (precedes(q, p)) {
+        return lerp(q, p, float(n - k) / float(n));
+    }
+    return lerp(p, q, float(k) / float(n));
+}
+
+// One base triangle's layout. Corners A, B, C are its corners rotation, rotation + 1 and
+// rotation + 2 (counter-clockwise, as the base), B-C its edge with the fewest segments. Rows
+// r = 0..rows run from A (row 0, a single point) to B-C (row `rows`, B-C's own points); row r
+// ends on A-B and on A-C at those edges' points round(r * segments / rows), which visits each
+// of them (rows >= both counts), so the triangle's boundary is exactly its edges' points.
+struct TrianglePlan {
+    int rotation = 0;
+    int rows = 1;
+    int left = 1;   // segments of A-B
+    int right = 1;  // segments of A-C
+};
+
+// The end of a row on edge A-end: the edge point, and its weights on (A, B, C).
+struct RowEnd {
+    Varyings point;
+    glm::vec3 weights;
+};
+
+// One row of one base triangle, and the strip from it to the next row.
+struct RowTask {
+    std::uint32_t triangle;
+    std::int32_t row;
+    std::int32_t segments;       // this row's: it has segments + 1 points
+    std::int32_t next_segments;  // the next row's (unused on the last row)
+    std::int64_t first_vertex;
+    std::int64_t first_triangle;  // of the strip below this row
+};
+
+void check_density(float vertices_per_texel) {
+    if (!(vertices_per_texel >= 1.0f && vertices_per_texel <= 1e4f)) {
+        throw Error(fmt::format("truth: vertices_per_texel must be in [1, 10000], got {}",
+                                vertices_per_texel));
+    }
+}
+
+class Tessellator {
+  public:
+    Tessellator(const MicroMesh& mesh, glm::ivec2 texture_size, float vertices_per_texel)
+        : mesh_(mesh), texture_size_(texture_size), vertices_per_texel_(vertices_per_texel) {}
+
+    const Varyings& corner(std::size_t t, const TrianglePlan& p, int k) const {
+        return mesh_.base_vertices[mesh_.base_triangles[t][(p.rotation + k) % 3]];
+    }
+
+    int segments(const Varyings& p, const Varyings& q) const {
+        return edge_segments(p.uv, q.uv, texture_size_, vertices_per_texel_);
+    }
+
+    TrianglePlan plan(std::size_t t) const {
+        const glm::uvec3& tri = mesh_.base_triangles[t];
+        int counts[3];
+        for (int e = 0; e < 3; ++e) {
+            counts[e] =
+                segments(mesh_.base_vertices[tri[e]], mesh_.base_vertices[tri[(e + 1) % 3]]);
+        }
+        const int shortest = int(std::min_element(counts, counts + 3) - counts);
+        TrianglePlan p;
+        p.rotation = (shortest + 2) % 3;         // A is the corner opposite the shortest edge
+        p.left = counts[p.rotation];             // edge (A, B)
+        p.right = counts[(p.rotation + 2) % 3];  // edge (C, A)
+        p.rows = std::max(p.left, p.right);
+        return p;
+    }
+
+    RowEnd row_end(std::size_t t, const TrianglePlan& p, int r, bool right) const {
+        const int n = right ? p.right : p.left;
+        // round(r * n / rows), in integers.
+        const int k = int((2 * std::int64_t(r) * n + p.rows) / (2 * std::int64_t(p.rows)));
+        const float s = float(k) / float(n);
+        return {edge_point(corner(t, p, 0), corner(t, p, right ? 2 : 1), k, n),
+                right ? glm::vec3(1.0f - s, 0.0f, s) : glm::vec3(1.0f - s, s, 0.0f)};
+    }
+
+    int row_segments(std::size_t t, const TrianglePlan& p, int r) const {
+        if (r == 0) {
+            return 0;
+        }
+        return segments(row_end(t, p, r, false).point, row_end(t, p, r, true).point);
+    }
+
+    // Point k of row r (which has `count` segments) and its weights on (A, B, C).
+    RowEnd row_point(std::size_t t, const TrianglePlan& p, int r, int k, int count,
+                     const RowEnd& left, const RowEnd& right) const {
+        if (r == 0) {
+            return {corner(t, p, 0), glm::vec3(1.0f, 0.0f, 0.0f)};
+        }
+        if (k == 0) {
+            return left;
+        }
+        if (k == count) {
+            return right;
+        }
+        const float s = float(k) / float(count);
+        if (r == p.rows) {  // on B-C: that edge's own points
+            return {edge_point(corner(t, p, 1), corner(t, p, 2), k, count),
+                    glm::vec3(0.0f, 1.0f - s, s)};
+        }
+        const glm::vec3 w = left.weights + (right.weights - left.weights) * s;
+        return {blend(corner(t, p, 0), corner(t, p, 1), corner(t, p, 2), w), w};
+    }
+
+  private:
+    const MicroMesh& mesh_;
+    glm::ivec2 texture_size_;
+    float vertices_per_texel_;
+};
+
+// Row r's points (displaced) and the strip of triangles between it and row r + 1, zipped by
+// their parameters along the rows: every triangle has two points on one row and one on the
+// other, wound like (A, B, C).
+void build_row(const Tessellator& tess, const TrianglePlan& p, const RowTask& task,
+               const Scene& scene, MicroMesh& m) {
+    const shader::sampler2D material{&scene.texture};
+    const float depth_scale = scene.description.depth_scale;  // uv units
+    const std::size_t t = task.triangle;
+    const int r = task.row;
+    const RowEnd left = tess.row_end(t, p, r, false);
+    const RowEnd right = tess.row_end(t, p, r, true);
+    for (int k = 0; k <= task.segments; ++k) {
+        const RowEnd g = tess.row_point(t, p, r, k, task.segments, left, right);
+        const float height = shader::textureLod(material, g.point.uv, 0.0f).a;
+        // World units: the shell is depth_scale * uv_scale deep (docs/conventions.md).
+        const glm::vec3 position =
+            g.point.world_position -
+            glm::normalize(g.point.normal) * ((1.0f - height) * depth_scale * g.point.uv_scale);
+        const std::size_t v = std::size_t(task.first_vertex + k);
+        m.positions[3 * v + 0] = position.x;
+        m.positions[3 * v + 1] = position.y;
+        m.positions[3 * v + 2] = position.z;
+        // Back from (A, B, C) to the base triangle's own corner order.
+        float w[3];
+        for (int c = 0; c < 3; ++c) {
+            w[(p.rotation + c) % 3] = g.weights[c];
+        }
+        m.base_weights[2 * v + 0] = w[1];
+        m.base_weights[2 * v + 1] = w[2];
+    }
+    if (r == p.rows) {
+        return;
+    }
+    const std::int64_t top = task.first_vertex;
+    const std::int64_t bottom = task.first_vertex + task.segments + 1;
+    const std::int64_t n_top = task.segments;
+    const std::int64_t n_bottom = task.next_segments;
+    std::uint32_t* out = &m.indices[3 * std::size_t(task.first_triangle)];
+    const auto emit = [&out](std::int64_t a, std::int64_t b, std::int64_t c) {
+        *out++ = std::uint32_t(a);
+        *out++ = std::uint32_t(b);
+        *out++ = std::uint32_t(c);
+    };
+    std::int64_t i = 0;
+    std::int64_t j = 0;
+    while (i < n_top || j < n_bottom) {
+        // Advance along the row whose next point comes first: (i + 1) / n_top < (j + 1) / n_bottom.
+        if (j == n_bottom || (i < n_top && (i + 1) * n_bottom < (j + 1) * n_top)) {
+            emit(top + i, bottom + j, top + i + 1);
+            ++i;
+        } else {
+            emit(top + i, bottom + j, bottom + j + 1);
+            ++j;
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<Varyings> world_vertices(const Scene& scene) {
+    const Mesh& mesh = scene.mesh;
+    const glm::mat3 linear(mesh.model);
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
+    // One uv unit after the uv transform spans this much less world than before it.
+    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) /
+                            std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
+    std::vector<Varyings> world(mesh.vertices.size());
+    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+        const Vertex& v = mesh.vertices[k];
+        Varyings& w = world[k];
+        w.world_position = glm::vec3(mesh.model * glm::vec4(v.position, 1.0f));
+        w.normal = normal_matrix * v.normal;
+        w.tangent = linear * v.tangent;
+        w.uv = glm::vec2(scene.uv_transform * glm::vec3(v.uv, 1.0f));
+        w.bitangent_sign = v.bitangent_sign;
+        w.uv_scale = v.uv_scale * uv_factor;
+    }
+    return world;
+}
+
+int edge_segments(glm::vec2 uv_p, glm::vec2 uv_q, glm::ivec2 texture_size,
+                  float vertices_per_texel) {
+    const glm::vec2 d = uv_q - uv_p;  // exactly -(uv_p - uv_q): the count is symmetric
+    const double extent =
+        std::max(std::fabs(double(d.x)) * texture_size.x, std::fabs(double(d.y)) * texture_size.y) *
+        vertices_per_texel;
+    if (!(extent <= double(kMaxMicroTriangles))) {
+        throw Error(fmt::format(
+            "truth: a base edge from uv ({}, {}) to ({}, {}) would need {} segments, more than "
+            "the micro-mesh's {} triangles",
+            uv_p.x, uv_p.y, uv_q.x, uv_q.y, extent, kMaxMicroTriangles));
+    }
+    // A segment may exceed 1 / vertices_per_texel texel by 1e-3 texel, so that float noise in
+    // interpolated uvs (an extent of 48.00001) does not add a segment: the plane's rows then
+    // make exactly the regular grid.
+    return std::max(1, int(std::ceil(extent - 1e-3)));
+}
+
+std::int64_t MicroMesh::memory_bytes() const {
+    return std::int64_t(base_vertices.capacity() * sizeof(Varyings) +
+                        base_triangles.capacity() * sizeof(glm::uvec3) +
+                        first_triangle.capacity() * sizeof(std::int64_t) +
+                        (positions.capacity() + base_weights.capacity()) * sizeof(float) +
+                        indices.capacity() * sizeof(std::uint32_t));
+}
+
+std::size_t MicroMesh::base_triangle(std::uint32_t primitive) const {
+    return std::size_t(
+        std::upper_bound(first_triangle.begin(), first_triangle.end(), std::int64_t(primitive)) -
+        first_triangle.begin() - 1);
+}
+
+Varyings MicroMesh::base_varyings(std::uint32_t primitive, float u, float v) const {
+    const glm::uvec3& t = base_triangles[base_triangle(primitive)];
+    const float corner_weight[3] = {1.0f - u - v, u, v};
+    glm::vec2 w(0.0f);  // weights of base corners 1 and 2
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t vertex = indices[3 * std::size_t(primitive) + k];
+        w += glm::vec2(base_weights[2 * vertex], base_weights[2 * vertex + 1]) * corner_weight[k];
+    }
+    return blend(base_vertices[t[0]], base_vertices[t[1]], base_vertices[t[2]],
+                 glm::vec3(1.0f - w.x - w.y, w.x, w.y));
+}
+
+MicroMesh build_micro_mesh(const Scene& scene, const TruthOptions& options) {
+    check_density(options.vertices_per_texel);
+    MicroMesh m;
+    m.base_vertices = world_vertices(scene);
+    m.base_triangles = scene.mesh.triangles;
+    const TextureLevel& level0 = scene.texture.levels.at(0);
+    const Tessellator tess(m, glm::ivec2(level0.width, level0.height), options.vertices_per_texel);
+    const std::size_t base_count = m.base_triangles.size();
+
+    // Plans first, refusing a mesh whose rows alone (every strip holds a triangle or more)
+    // exceed the limit before anything per row is computed.
+    std::vector<TrianglePlan> plans(base_count);
+    std::int64_t total_rows = 0;
+    for (std::size_t t = 0; t < base_count; ++t) {
+        plans[t] = tess.plan(t);
+        total_rows += plans[t].rows;
+    }
+    // Every row of every triangle, in order: row r holds segments(r) + 1 points, and the strip
+    // below it segments(r) + segments(r + 1) triangles. Walked twice: to count (and refuse a
+    // mesh over the limit before allocating it), then to lay out the row tasks.
+    const auto walk_rows = [&](const auto& visit) {
+        for (std::size_t t = 0; t < base_count; ++t) {
+            const TrianglePlan& p = plans[t];
+            int segments = tess.row_segments(t, p, 0);
+            for (int r = 0; r <= p.rows; ++r) {
+                const int next = r < p.rows ? tess.row_segments(t, p, r + 1) : 0;
+                visit(t, r, segments, next);
+                segments = next;
+            }
+        }
+    };
+    std::int64_t triangles = total_rows;  // a lower bound until counted
+    if (total_rows <= kMaxMicroTriangles) {
+        triangles = 0;
+        walk_rows([&](std::size_t t, int r, int segments, int next) {
+            triangles += r < plans[t].rows ? segments + next : 0;
+        });
+    }
+    if (triangles > kMaxMicroTriangles) {
+        throw Error(fmt::format(
+            "truth: the micro-mesh would have {}{} triangles, more than {}; use a smaller "
+            "material, uv tiling or vertices_per_texel",
+            total_rows > kMaxMicroTriangles ? "at least " : "", triangles, kMaxMicroTriangles));
+    }
+
+    std::vector<RowTask> tasks;
+    tasks.reserve(std::size_t(total_rows) + base_count);
+    m.first_triangle.assign(base_count + 1, 0);
+    std::int64_t vertices = 0;
+    triangles = 0;
+    walk_rows([&](std::size_t t, int r, int segments, int next) {
+        if (r == 0) {
+            m.first_triangle[t] = triangles;
+        }
+        tasks.push_back({std::uint32_t(t), r, segments, next, vertices, triangles});
+        vertices += segments + 1;
+        triangles += r < plans[t].rows ? segments + next : 0;
+    });
+    m.first_triangle[base_count] = triangles;
+    m.positions.resize(std::size_t(3 * vertices + 1), 0.0f);
+    m.base_weights.resize(std::size_t(2 * vertices));
+    m.indices.resize(std::size_t(3 * triangles));
+
+    // One row per task: the plane has only two base triangles, so triangles alone would not
+    // keep both cores busy.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tasks.size()),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t k = range.begin(); k != range.end(); ++k) {
+                              build_row(tess, plans[tasks[k].triangle], tasks[k], scene, m);
+                          }
+                      });
+    return m;
+}
+
+}  // namespace parallax

@@ -1,0 +1,230 @@
+#include "truth/truth_renderer.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "cpu/coarse_surface.hpp"
+#include "cpu/cpu_renderer.hpp"
+#include "truth/truth_scene_impl.hpp"
+
+namespace parallax {
+namespace {
+
+// Primary rays from the eye through pixel centres (x + 0.5, y + 0.5), row 0 at the top: the
+// rasterizer's screen mapping (src/cpu/screen_triangle.cpp) undone through
+// inverse(projection * view), in double so the directions carry no visible rounding.
+class PixelRays {
+  public:
+    explicit PixelRays(const Scene& scene) {
+        const SceneDescription& d = scene.description;
+        const OrbitCamera& camera = d.camera;
+        width_ = d.width;
+        height_ = d.height;
+        inverse_ = glm::inverse(glm::dmat4(camera.projection(float(d.width) / float(d.height))) *
+                                glm::dmat4(camera.view()));
+        eye_ = camera.eye();
+        forward_ = glm::normalize(camera.target - eye_);
+        near_ = camera.near_plane;
+    }
+
+    glm::vec3 eye() const { return eye_; }
+
+    glm::vec3 direction(int x, int y) const {
+        const glm::dvec2 ndc((double(x) + 0.5) / width_ * 2.0 - 1.0,
+                             1.0 - (double(y) + 0.5) / height_ * 2.0);
+        const glm::dvec4 near_point = inverse_ * glm::dvec4(ndc, -1.0, 1.0);
+        const glm::dvec4 far_point = inverse_ * glm::dvec4(ndc, 1.0, 1.0);
+        return glm::vec3(glm::normalize(glm::dvec3(far_point) / far_point.w -
+                                        glm::dvec3(near_point) / near_point.w));
+    }
+
+    // Where the ray crosses the near plane, so truth clips where the rasterizer clips.
+    float near_distance(glm::vec3 direction) const { return near_ / glm::dot(direction, forward_); }
+
+  private:
+    int width_ = 1;
+    int height_ = 1;
+    glm::dmat4 inverse_{1.0};
+    glm::vec3 eye_{0.0f};
+    glm::vec3 forward_{0.0f, 0.0f, -1.0f};
+    float near_ = 0.0f;
+};
+
+struct PixelResult {
+    glm::vec3 color;
+    glm::vec2 uv;
+    float depth;
+    bool shadowed;
+    int shading_fetches;
+};
+
+// The micro-triangle's corners, world units.
+void micro_triangle(const MicroMesh& mesh, std::uint32_t primitive, glm::vec3 corner[3]) {
+    for (int k = 0; k < 3; ++k) {
+        const float* p =
+            &mesh.positions[3 * std::size_t(mesh.indices[3 * std::size_t(primitive) + k])];
+        corner[k] = glm::vec3(p[0], p[1], p[2]);
+    }
+}
+
+// Whether anything of the micro-mesh lies between `point` (on micro-triangle `corner`, seen
+// from `to_eye`) and the light.
+bool occluded(RTCScene scene, const Light& light, glm::vec3 point, const glm::vec3 corner[3],
+              glm::vec3 to_eye) {
+    // The origin leaves the surface on the eye's side of the micro-triangle, by 64 ulps of its
+    // largest vertex coordinate: several times the rounding of `point` (a few ulps, from the
+    // barycentric blend), so the ray cannot hit its own triangle, and far too little to move a
+    // shadow edge (7.6e-6 world units on a unit-sized mesh, 0.004 texel of a 512 texture on
+    // the plane). Scale-aware: it grows with the coordinates, as their rounding does.
+    glm::vec3 normal = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
+    const float length = glm::length(normal);
+    normal = length > 0.0f ? normal / length : to_eye;
+    if (glm::dot(normal, to_eye) < 0.0f) {
+        normal = -normal;
+    }
+    float magnitude = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+        magnitude = std::max(
+            {magnitude, std::fabs(corner[k].x), std::fabs(corner[k].y), std::fabs(corner[k].z)});
+    }
+    const float epsilon = std::ldexp(magnitude, -17);
+    const glm::vec3 origin = point + normal * epsilon;
+    const glm::vec3 direction = direction_to_light(light, origin);
+
+    RTCRay ray;
+    ray.org_x = origin.x;
+    ray.org_y = origin.y;
+    ray.org_z = origin.z;
+    ray.dir_x = direction.x;
+    ray.dir_y = direction.y;
+    ray.dir_z = direction.z;
+    ray.tnear = 0.0f;
+    ray.tfar = light.kind == Light::Kind::directional
+                   ? std::numeric_limits<float>::infinity()
+                   : std::max(glm::length(light.vector - origin) - epsilon, 0.0f);
+    ray.time = 0.0f;
+    ray.mask = ~0u;
+    ray.id = 0;
+    ray.flags = 0;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcOccluded1(scene, &context, &ray);
+    return ray.tfar < 0.0f;  // Embree sets tfar to -inf on an occlusion
+}
+
+// Shading of a hit on micro-triangle `primitive` at Embree's barycentrics (u, v): the base frame
+// and uv there, the same shading as every technique, with the shadow ray's answer.
+PixelResult shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScene rtc_scene,
+                      shader::sampler2D material, const shader::ShadingInputs& shading,
+                      glm::vec3 eye, std::uint32_t primitive, float u, float v, float lod) {
+    const Varyings base = truth.mesh.base_varyings(primitive, u, v);
+    glm::vec3 corner[3];
+    micro_triangle(truth.mesh, primitive, corner);
+    const glm::vec3 point = corner[0] * (1.0f - u - v) + corner[1] * u + corner[2] * v;
+
+    // The base tangent frame, re-orthonormalised as the rasterizer's fragment setup does.
+    SurfaceFragment frame;
+    frame.normal = glm::normalize(base.normal);
+    frame.tangent =
+        glm::normalize(base.tangent - frame.normal * glm::dot(frame.normal, base.tangent));
+    frame.bitangent =
+        (base.bitangent_sign < 0.0f ? -1.0f : 1.0f) * glm::cross(frame.normal, frame.tangent);
+
+    const glm::vec3 to_eye = eye - point;
+    const float eye_distance = glm::length(to_eye);
+    const Light& light = scene.description.light;
+    const bool shadowed = occluded(rtc_scene, light, point, corner, to_eye / eye_distance);
+
+    shader::ShadingInputs s = shading;
+    s.view_ts = to_tangent_space(frame, to_eye / eye_distance);
+    s.light_ts = to_tangent_space(frame, direction_to_light(light, point));
+    s.light_radiance = radiance_at(light, point);
+    s.light_visibility = shadowed && scene.description.shadows ? 0.0f : 1.0f;
+    int fetches = 0;
+    const glm::vec3 color = shader::shade_blinn_phong(material, base.uv, lod, s, fetches);
+    return {color, base.uv, eye_distance, shadowed, fetches};
+}
+
+}  // namespace
+
+void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame) {
+    const auto start = std::chrono::steady_clock::now();
+    const TruthScene::Impl& t = truth.impl();
+    const std::string differences =
+        fingerprint_differences(t.fingerprint, truth_fingerprint(scene, t.options));
+    if (!differences.empty()) {
+        throw Error("render_truth: the truth scene was built from another surface: " + differences);
+    }
+    prepare_frame(frame, scene);
+    const shader::sampler2D material{&scene.texture};
+    const shader::ShadingInputs shading = frame_shading_inputs(scene);
+    const PixelRays rays(scene);
+    const RTCScene rtc_scene = t.bvh.scene();
+    const int width = scene.description.width;
+    std::atomic<std::int64_t> shading_fetches{0};
+
+    CoarseSurface(scene).for_each_tile([&](const CoarseSurface::Tile& tile) {
+        std::int64_t tile_shading_fetches = 0;
+        SurfaceFragment f;
+        for (int y = tile.rect.y0; y < tile.rect.y1; ++y) {
+            for (int x = tile.rect.x0; x < tile.rect.x1; ++x) {
+                const std::size_t i = std::size_t(y) * width + x;
+                const glm::vec3 direction = rays.direction(x, y);
+                RTCRayHit ray;
+                ray.ray.org_x = rays.eye().x;
+                ray.ray.org_y = rays.eye().y;
+                ray.ray.org_z = rays.eye().z;
+                ray.ray.dir_x = direction.x;
+                ray.ray.dir_y = direction.y;
+                ray.ray.dir_z = direction.z;
+                ray.ray.tnear = rays.near_distance(direction);
+                ray.ray.tfar = std::numeric_limits<float>::infinity();
+                ray.ray.time = 0.0f;
+                ray.ray.mask = ~0u;
+                ray.ray.id = 0;
+                ray.ray.flags = 0;
+                ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                RTCIntersectContext context;
+                rtcInitIntersectContext(&context);
+                rtcIntersect1(rtc_scene, &context, &ray);
+                if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+                    write_background(frame, i);
+                    continue;
+                }
+                // Truth filters as the technique does: at the coarse fragment's footprint LOD
+                // where the coarse mesh covers the pixel (level 0 on the thin outline where only
+                // truth does).
+                const float lod = tile.fragment(x, y, f) ? f.lod : 0.0f;
+                const PixelResult p = shade_hit(scene, t, rtc_scene, material, shading, rays.eye(),
+                                                ray.hit.primID, ray.hit.u, ray.hit.v, lod);
+                frame.color.samples[i * 3 + 0] = p.color.r;
+                frame.color.samples[i * 3 + 1] = p.color.g;
+                frame.color.samples[i * 3 + 2] = p.color.b;
+                frame.u[i] = p.uv.x;
+                frame.v[i] = p.uv.y;
+                frame.depth[i] = p.depth;
+                frame.mask[i] = 1.0f;
+                frame.fetches[i] = 0.0f;  // truth finds its hit without the texture
+                frame.shadow[i] = p.shadowed ? 1.0f : 0.0f;
+                tile_shading_fetches += p.shading_fetches;
+            }
+        }
+        shading_fetches += tile_shading_fetches;
+    });
+    finish_stats(frame, shading_fetches);
+    frame.stats.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Frame render_truth(const Scene& scene, const TruthScene& truth) {
+    Frame frame;
+    render_truth(scene, truth, frame);
+    return frame;
+}
+
+}  // namespace parallax

@@ -1,0 +1,104 @@
+// Truth against the shared techniques where a technique is exact: on a constant height every
+// intersecting technique finds the displaced plane, and on a planar ramp one parallax-slope
+// iteration finds the tilted plane. The two renderers share only the scene and the coarse
+// fragment's inputs, so agreement checks truth's rays, micro-mesh and uv against the
+// rasterizer's pixels, frames and techniques.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "cpu/cpu_renderer.hpp"
+#include "truth/truth_renderer.hpp"
+#include "truth/truth_scenes.hpp"
+
+namespace parallax {
+namespace {
+
+using testing::height_field_scene;
+using testing::wrapped_texels;
+
+constexpr int kSize = 64;
+
+struct Agreement {
+    int compared = 0;
+    double worst_texels = 0.0;
+};
+
+// Pixels covered by both frames (and, where `keep` says so, only those), wrap-aware.
+template <typename Keep>
+Agreement compare_uv(const Frame& technique, const Frame& truth, Keep keep) {
+    Agreement a;
+    for (std::size_t i = 0; i < truth.mask.size(); ++i) {
+        if (technique.mask[i] == 0.0f || truth.mask[i] == 0.0f || !keep(i)) {
+            continue;
+        }
+        a.worst_texels =
+            std::max({a.worst_texels, wrapped_texels(technique.u[i], truth.u[i], kSize),
+                      wrapped_texels(technique.v[i], truth.v[i], kSize)});
+        ++a.compared;
+    }
+    return a;
+}
+
+SceneDescription plane_view(float yaw, float pitch) {
+    SceneDescription d;
+    d.mesh = "plane";
+    d.width = 96;
+    d.height = 64;
+    d.camera.yaw_deg = yaw;
+    d.camera.pitch_deg = pitch;
+    d.depth_scale = 0.1f;
+    return d;
+}
+
+// D = 0.5 with 8 layers: the height lies exactly on a layer (1 - 4 / 8), so steep's answer is
+// exact too, and pom's last segment ends on the surface.
+TEST(TruthTechniques, ConstantHeightAgreesWithEveryIntersectingTechnique) {
+    for (const float yaw : {30.0f, 200.0f}) {
+        SceneDescription d = plane_view(yaw, 35.0f);
+        d.min_layers = d.max_layers = 8;
+        Scene scene = height_field_scene(d, kSize, [](glm::vec2) { return 0.5f; });
+        const TruthScene truth(scene);
+        const Frame truth_frame = render_truth(scene, truth);
+        for (const Technique t :
+             {Technique::parallax, Technique::parallax_slope, Technique::steep, Technique::pom}) {
+            scene.description.technique = t;
+            const Agreement a =
+                compare_uv(render_cpu(scene), truth_frame, [](std::size_t) { return true; });
+            EXPECT_GT(a.compared, 1500) << technique_info(t).name;
+            // 0.05 texel (the bound; measured 5e-5): both are exact here, so
+            // only float rounding of two different computations of one point separates them.
+            EXPECT_LT(a.worst_texels, 0.05) << technique_info(t).name << " yaw " << yaw;
+        }
+    }
+}
+
+// D(u) = u (clamp wrap): linear between the first and last texel centres, at every mip level
+// (a box average of a linear ramp is the same ramp), so parallax-slope's tangent plane is the
+// surface itself and one iteration lands on it. Pixels whose coarse uv or hit lies within 10
+// texels of the clamped border are left out: there the fragment's mip level (up to 2.5 in the
+// far part of this view) has its last texel centres, and the central differences (one texel of
+// that level either side, up to 5.7 level-0 texels) reach the flat clamp region.
+TEST(TruthTechniques, PlanarRampAgreesWithOneParallaxSlopeIteration) {
+    SceneDescription d = plane_view(30.0f, 35.0f);
+    d.technique = Technique::parallax_slope;
+    d.iterations = 1;
+    const Scene scene = height_field_scene(
+        d, kSize, [](glm::vec2 uv) { return uv.x; }, Wrap::clamp_to_edge);
+    const Frame truth_frame = render_truth(scene, TruthScene(scene));
+    d.technique = Technique::none;  // the coarse uv under each pixel
+    Scene coarse_scene = scene;
+    coarse_scene.description = d;
+    const Frame coarse = render_cpu(coarse_scene);
+    const auto inside = [](float u) { return u > 10.0f / kSize && u < 1.0f - 10.0f / kSize; };
+    const Agreement a = compare_uv(render_cpu(scene), truth_frame, [&](std::size_t i) {
+        return inside(coarse.u[i]) && inside(truth_frame.u[i]);
+    });
+    EXPECT_GT(a.compared, 300);
+    // 0.05 texel (the bound; measured 5e-5): one exact plane intersection each.
+    EXPECT_LT(a.worst_texels, 0.05);
+}
+
+}  // namespace
+}  // namespace parallax

@@ -1,0 +1,261 @@
+// `parallax view` (docs/viewer.md) run headless: under Xvfb, where Mesa's llvmpipe gives the
+// GLFW window its OpenGL 4.5 core context through GLX, for a few frames, saving the last one.
+// The screenshot is the window as the user sees it; in a window this small the panel starts
+// collapsed to its title bar, the top kPanelRows rows, so the checks below look at the rows
+// under it, which show only the rendered scene:
+// - it is the window's size, and not blank: the luma variance is above kMinVariance (a blank
+//   or single-colour image has 0; the default scene, bricks on a plane against the background,
+//   has 0.017) and more than kMinScene of the pixels are not the background colour (the plane
+//   covers a third of them);
+// - the technique changes the picture: pom and none differ by more than kMinChange codes on
+//   more than kMinChanged of the pixels (the parallax offset moves every brick edge, and pom's
+//   bump-mapped shading changes each brick's shade: 13 % of the pixels change that much).
+// The bounds are a fifth to a half of the measured values, so llvmpipe versions and GPU
+// drivers may differ in rounding and filtering without failing the test.
+// Without a display the viewer must fail at once, in one line that says so.
+// And the renderer API the viewer draws with, headless: draw() leaves the frame in the targets,
+// and the uploads it keeps between draws give the same frames as fresh ones.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <epoxy/gl.h>
+
+#include "core/color.hpp"
+#include "core/image_io.hpp"
+#include "cpu/cpu_renderer.hpp"
+#include "gpu/gpu_renderer.hpp"
+#include "support/run_cli.hpp"
+
+namespace parallax {
+namespace {
+
+using testing::CliResult;
+using testing::read_text;
+using testing::TempDir;
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+constexpr int kPanelRows = 32;
+constexpr double kMinVariance = 0.003;
+constexpr double kMinScene = 0.15;
+constexpr int kMinChange = 8;  // 8-bit codes
+constexpr double kMinChanged = 0.03;
+
+// `command` run by the shell, with the exit code and what it printed.
+CliResult run_shell(const std::string& command) {
+    TempDir capture;
+    const std::string line = command + " >" + (capture / "out").string() + " 2>" +
+                             (capture / "err").string() + " </dev/null";
+    const int status = std::system(line.c_str());
+    CliResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_text(capture / "out");
+    r.err = read_text(capture / "err");
+    return r;
+}
+
+bool on_path(const std::string& program) {
+    return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// The viewer under a fresh Xvfb server (-a: the first free display number, so tests can run in
+// parallel), drawing 5 frames into a kWidth x kHeight window and saving the last.
+CliResult view_under_xvfb(const std::filesystem::path& screenshot, const std::string& flags) {
+    return run_shell("xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(PARALLAX_CLI) +
+                     " view --frames 5 --window " + std::to_string(kWidth) + "x" +
+                     std::to_string(kHeight) + " --screenshot " + screenshot.string() + " " +
+                     flags);
+}
+
+// A failure, not a skip: a machine that cannot run the viewer headless must say so.
+::testing::AssertionResult xvfb_available() {
+    if (on_path("xvfb-run") && on_path("xauth")) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure()
+           << "xvfb-run or xauth is missing: install the Debian packages xvfb and xauth "
+              "(./run test installs them)";
+}
+
+double luma(const ImageF& image, int x, int y) {
+    return 0.2126 * image.at(x, y, 0) + 0.7152 * image.at(x, y, 1) + 0.0722 * image.at(x, y, 2);
+}
+
+int code(float sample) {
+    return int(std::lround(sample * 255.0f));
+}
+
+TEST(View, ScreenshotUnderXvfbIsTheWindowAndShowsTheScene) {
+    ASSERT_TRUE(xvfb_available());
+    TempDir dir;
+    const CliResult r = view_under_xvfb(dir / "shot.png", "--technique pom");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("shot.png"), std::string::npos) << "prints the screenshot's path";
+    const ImageF shot = load_image(dir / "shot.png");
+    ASSERT_EQ(shot.width, kWidth);
+    ASSERT_EQ(shot.height, kHeight);
+    ASSERT_EQ(shot.channels, 3);
+
+    int background[3];
+    for (int c = 0; c < 3; ++c) {
+        background[c] = code(linear_to_srgb(kBackground[c]));
+    }
+    double sum = 0.0, squares = 0.0;
+    int scene = 0;
+    const int pixels = kWidth * (kHeight - kPanelRows);
+    for (int y = kPanelRows; y < kHeight; ++y) {
+        for (int x = 0; x < kWidth; ++x) {
+            const double l = luma(shot, x, y);
+            sum += l;
+            squares += l * l;
+            bool is_background = true;
+            for (int c = 0; c < 3; ++c) {
+                is_background &= std::abs(code(shot.at(x, y, c)) - background[c]) <= 2;
+            }
+            scene += !is_background;
+        }
+    }
+    const double mean = sum / pixels;
+    const double variance = squares / pixels - mean * mean;
+    EXPECT_GT(variance, kMinVariance);
+    EXPECT_GT(double(scene) / pixels, kMinScene);
+}
+
+TEST(View, TechniqueChangesThePicture) {
+    ASSERT_TRUE(xvfb_available());
+    TempDir dir;
+    const CliResult pom = view_under_xvfb(dir / "pom.png", "--technique pom");
+    ASSERT_EQ(pom.exit_code, 0) << pom.err;
+    const CliResult none = view_under_xvfb(dir / "none.png", "--technique none");
+    ASSERT_EQ(none.exit_code, 0) << none.err;
+    const ImageF a = load_image(dir / "pom.png");
+    const ImageF b = load_image(dir / "none.png");
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    int changed = 0;
+    for (int y = kPanelRows; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            int most = 0;
+            for (int c = 0; c < 3; ++c) {
+                most = std::max(most, std::abs(code(a.at(x, y, c)) - code(b.at(x, y, c))));
+            }
+            changed += most > kMinChange;
+        }
+    }
+    const double fraction = double(changed) / (a.width * (a.height - kPanelRows));
+    EXPECT_GT(fraction, kMinChanged);
+}
+
+TEST(View, WithoutADisplayFailsInOneLineNamingIt) {
+    TempDir dir;
+    const CliResult r = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PARALLAX_CLI) +
+                                  " view --frames 1 --screenshot " + (dir / "shot.png").string());
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.err.find("display"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "shot.png"));
+}
+
+// Checked before any window opens, so these need no display either.
+TEST(View, RejectsTruthAndBadScreenshotPaths) {
+    TempDir dir;
+    const std::string cli = "env -u DISPLAY " + std::string(PARALLAX_CLI) + " view --frames 1 ";
+    const CliResult truth = run_shell(cli + "--technique truth");
+    EXPECT_NE(truth.exit_code, 0);
+    EXPECT_NE(truth.err.find("--technique"), std::string::npos) << truth.err;
+    const CliResult extension = run_shell(cli + "--screenshot " + (dir / "shot.jpg").string());
+    EXPECT_NE(extension.exit_code, 0);
+    EXPECT_NE(extension.err.find("--screenshot"), std::string::npos) << extension.err;
+    const CliResult folder =
+        run_shell(cli + "--screenshot " + (dir / "missing" / "shot.png").string());
+    EXPECT_NE(folder.exit_code, 0);
+    EXPECT_NE(folder.err.find("does not exist"), std::string::npos) << folder.err;
+    const CliResult window = run_shell(cli + "--window 320by180");
+    EXPECT_NE(window.exit_code, 0);
+    EXPECT_NE(window.err.find("--window"), std::string::npos) << window.err;
+}
+
+GpuRenderer& headless_gpu() {
+    static GpuRenderer renderer;
+    return renderer;
+}
+
+Scene small_scene(const std::string& mesh, const std::string& material) {
+    SceneDescription d;
+    d.mesh = mesh;
+    d.material.builtin = material;
+    d.material.builtin_size = 64;
+    d.width = 64;
+    d.height = 40;
+    return build_scene(d);
+}
+
+TEST(ViewRenderer, DrawLeavesTheFrameInTheTargets) {
+    GpuRenderer& gpu = headless_gpu();
+    const Scene scene = small_scene("sphere", "bricks");
+    const Frame frame = gpu.render(scene);
+    EXPECT_GE(gpu.draw(scene), 0.0);
+    const GpuRenderer::Targets& t = gpu.targets();
+    ASSERT_EQ(t.width, 64);
+    ASSERT_EQ(t.height, 40);
+    std::vector<glm::vec4> color(std::size_t(t.width) * t.height);
+    std::vector<glm::vec4> aov0(color.size());
+    const GLsizei bytes = GLsizei(color.size() * sizeof(glm::vec4));
+    glGetTextureImage(t.color, 0, GL_RGBA, GL_FLOAT, bytes, color.data());
+    glGetTextureImage(t.aov0, 0, GL_RGBA, GL_FLOAT, bytes, aov0.data());
+    ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    for (int y = 0; y < t.height; ++y) {
+        for (int x = 0; x < t.width; ++x) {
+            const std::size_t gl = std::size_t(t.height - 1 - y) * t.width + x;  // bottom row first
+            const std::size_t top = std::size_t(y) * t.width + x;
+            ASSERT_EQ(color[gl].r, frame.color.at(x, y, 0)) << x << "," << y;
+            ASSERT_EQ(aov0[gl].w, frame.mask[top]) << x << "," << y;
+        }
+    }
+}
+
+// Mean absolute difference of the linear colour samples. The CPU renderer is the reference for
+// what the GPU must show (tests/gpu/parity_test.cpp: PSNR >= 40 dB, here 0.002 at most); another
+// material or mesh differs by 0.05 and more.
+double colour_difference(const Frame& a, const Frame& b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.color.samples.size(); ++i) {
+        sum += std::abs(double(a.color.samples[i]) - double(b.color.samples[i]));
+    }
+    return sum / double(a.color.samples.size());
+}
+
+TEST(ViewRenderer, KeptUploadsGiveTheSameFramesAsFreshOnes) {
+    constexpr double kSameScene = 0.01;
+    GpuRenderer& gpu = headless_gpu();
+    const Scene a = small_scene("plane", "bricks");
+    const Frame first = gpu.render(a);
+    EXPECT_LT(colour_difference(first, render_cpu(a)), kSameScene);
+    // A new view and technique keep every upload.
+    Scene turned = a;
+    turned.description.camera.yaw_deg += 40.0f;
+    turned.description.technique = Technique::steep;
+    EXPECT_LT(colour_difference(gpu.render(turned), render_cpu(turned)), kSameScene);
+    // Another mesh and material replace them; another size replaces the framebuffer.
+    const Scene b = small_scene("torus", "cobbles");
+    EXPECT_LT(colour_difference(gpu.render(b), render_cpu(b)), kSameScene);
+    Scene wider = a;
+    wider.description.width = 96;
+    const Frame wide = gpu.render(wider);
+    ASSERT_EQ(wide.width, 96);
+    EXPECT_LT(colour_difference(wide, render_cpu(wider)), kSameScene);
+    const Frame again = gpu.render(a);
+    EXPECT_EQ(again.color.samples, first.color.samples);
+    EXPECT_EQ(again.u, first.u);
+    EXPECT_EQ(again.fetches, first.fetches);
+}
+
+}  // namespace
+}  // namespace parallax
