@@ -1,7 +1,11 @@
 // `parallax bench`: milliseconds per frame per technique and resolution, the median of N
-// frames, on the CPU (wall time) or the GPU (the draw's GL_TIME_ELAPSED, which excludes
-// uploads and read-back). docs/performance.md records its output with the renderer string.
+// frames. CPU: the frame's wall time. GPU: the draw alone (uploads are cached and nothing is
+// read back), as the GL_TIME_ELAPSED query reports it and as wall time until the query's
+// result is available; the two agree on real GPUs, while llvmpipe's timer query is not
+// meaningful (it renders at the flush), so there the wall time is the number to read.
+// docs/performance.md records the output with the renderer string.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -60,14 +64,23 @@ Action add_bench_command(CLI::App& app) {
         if (chosen.empty() || sizes.empty()) {
             throw Error("bench: nothing to time (empty --techniques or --sizes)");
         }
-        FrameRenderer renderer(flags->backend);
         const bool gpu = flags->backend == "gpu";
+        // The GPU path draws through its own renderer (draw() without read-back); the CPU path
+        // through the CLI's, which also rejects a --backend that is neither.
+        std::unique_ptr<GpuRenderer> gpu_renderer;
+        std::unique_ptr<FrameRenderer> renderer;
+        if (gpu) {
+            gpu_renderer = std::make_unique<GpuRenderer>();
+        } else {
+            renderer = std::make_unique<FrameRenderer>(flags->backend);
+        }
         std::printf("# %s, %s, median of %d frames, ms per frame (%s)\n",
-                    renderer.describe().c_str(), flags->scene.material.c_str(), flags->frames,
-                    gpu ? "GPU time of the draw" : "wall time");
+                    gpu ? ("gpu (" + gpu_renderer->renderer() + ")").c_str() : "cpu",
+                    flags->scene.material.c_str(), flags->frames,
+                    gpu ? "the draw: GPU timer / wall" : "wall time");
         std::printf("%-18s", "technique");
         for (const auto& [w, h] : sizes) {
-            std::printf(" %12s", (std::to_string(w) + "x" + std::to_string(h)).c_str());
+            std::printf(" %20s", (std::to_string(w) + "x" + std::to_string(h)).c_str());
         }
         std::printf("\n");
         SceneDescription description = flags->scene.describe();
@@ -78,13 +91,24 @@ Action add_bench_command(CLI::App& app) {
                 description.width = w;
                 description.height = h;
                 const Scene scene = build_scene(description);
-                renderer.render(scene);  // warm-up: program compile, first upload
-                std::vector<double> ms;
-                for (int i = 0; i < flags->frames; ++i) {
-                    const Frame f = renderer.render(scene);
-                    ms.push_back(1000.0 * (gpu ? f.stats.gpu_seconds : f.stats.wall_seconds));
+                std::vector<double> timer_ms;
+                std::vector<double> wall_ms;
+                if (gpu) {
+                    gpu_renderer->draw(scene);  // warm-up: program compile, first upload
+                    for (int i = 0; i < flags->frames; ++i) {
+                        const auto start = std::chrono::steady_clock::now();
+                        timer_ms.push_back(1000.0 * gpu_renderer->draw(scene));
+                        wall_ms.push_back(1000.0 * std::chrono::duration<double>(
+                                                       std::chrono::steady_clock::now() - start)
+                                                       .count());
+                    }
+                    std::printf(" %9.3f / %8.3f", median(timer_ms), median(wall_ms));
+                } else {
+                    for (int i = 0; i < flags->frames; ++i) {
+                        wall_ms.push_back(1000.0 * renderer->render(scene).stats.wall_seconds);
+                    }
+                    std::printf(" %20.3f", median(wall_ms));
                 }
-                std::printf(" %12.3f", median(ms));
                 std::fflush(stdout);
             }
             std::printf("\n");

@@ -1,4 +1,4 @@
-// parallax: render per-pixel displacement techniques on the CPU from their shared GLSL/C++
+// parallax: render per-pixel displacement techniques on the CPU and GPU from their shared GLSL/C++
 // source. `parallax --help` and `parallax <command> --help` list everything.
 #include <cstdio>
 

@@ -6,14 +6,14 @@ namespace parallax {
 namespace {
 
 // MEDIUM: Embree's binned SAH builder. HIGH (spatial splits) measured the same build time and
-// ray speed on the plane's 2.1M micro-triangles: they are small and about equal in size, the
-// case splits do not help. docs/truth.md has the measurements.
+// no faster rays on the plane's 2.1M micro-triangles: they are small and about equal in size,
+// the case splits do not help. docs/truth.md has the measurements.
 constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 
 // Robust: watertight triangle tests, so rays cannot slip between micro-triangles through the
 // shared edges the micro-mesh makes bit-identical. Compact: leaves that index the shared vertex
 // buffer instead of copying the triangles, half the resident memory (the sphere at 512: 0.54
-// instead of 1.09 GB, the whole process) for about 15 % slower rays.
+// instead of 1.09 GB, the whole process) and a faster build, for 3-10 % slower rays.
 const RTCSceneFlags kSceneFlags = RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT;
 
 }  // namespace

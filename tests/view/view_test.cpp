@@ -29,6 +29,7 @@
 #include "core/color.hpp"
 #include "core/image_io.hpp"
 #include "cpu/cpu_renderer.hpp"
+#include "cpu/frame_io.hpp"
 #include "gpu/gpu_renderer.hpp"
 #include "support/run_cli.hpp"
 
@@ -221,36 +222,40 @@ TEST(ViewRenderer, DrawLeavesTheFrameInTheTargets) {
     }
 }
 
-// Mean absolute difference of the linear colour samples. The CPU renderer is the reference for
-// what the GPU must show (tests/gpu/parity_test.cpp: PSNR >= 40 dB, here 0.002 at most); another
-// material or mesh differs by 0.05 and more.
-double colour_difference(const Frame& a, const Frame& b) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < a.color.samples.size(); ++i) {
-        sum += std::abs(double(a.color.samples[i]) - double(b.color.samples[i]));
+// PSNR of the display-encoded colours in dB. The CPU renderer is the reference for what the GPU
+// must show, with the parity test's bound (tests/gpu/parity_test.cpp: >= 40 dB; llvmpipe gives
+// 70 dB and more here); the right mesh with another material gives 25 dB, another mesh 20 dB.
+double psnr_db(const Frame& a, const Frame& b) {
+    const ImageF x = color_for_display(a);
+    const ImageF y = color_for_display(b);
+    double squares = 0.0;
+    for (std::size_t i = 0; i < x.samples.size(); ++i) {
+        const double e = double(x.samples[i]) - double(y.samples[i]);
+        squares += e * e;
     }
-    return sum / double(a.color.samples.size());
+    const double mse = squares / double(x.samples.size());
+    return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : 99.0;
 }
 
 TEST(ViewRenderer, KeptUploadsGiveTheSameFramesAsFreshOnes) {
-    constexpr double kSameScene = 0.01;
+    constexpr double kSameScene = 40.0;  // dB
     GpuRenderer& gpu = headless_gpu();
     const Scene a = small_scene("plane", "bricks");
     const Frame first = gpu.render(a);
-    EXPECT_LT(colour_difference(first, render_cpu(a)), kSameScene);
+    EXPECT_GT(psnr_db(first, render_cpu(a)), kSameScene);
     // A new view and technique keep every upload.
     Scene turned = a;
     turned.description.camera.yaw_deg += 40.0f;
     turned.description.technique = Technique::steep;
-    EXPECT_LT(colour_difference(gpu.render(turned), render_cpu(turned)), kSameScene);
+    EXPECT_GT(psnr_db(gpu.render(turned), render_cpu(turned)), kSameScene);
     // Another mesh and material replace them; another size replaces the framebuffer.
     const Scene b = small_scene("torus", "cobbles");
-    EXPECT_LT(colour_difference(gpu.render(b), render_cpu(b)), kSameScene);
+    EXPECT_GT(psnr_db(gpu.render(b), render_cpu(b)), kSameScene);
     Scene wider = a;
     wider.description.width = 96;
     const Frame wide = gpu.render(wider);
     ASSERT_EQ(wide.width, 96);
-    EXPECT_LT(colour_difference(wide, render_cpu(wider)), kSameScene);
+    EXPECT_GT(psnr_db(wide, render_cpu(wider)), kSameScene);
     const Frame again = gpu.render(a);
     EXPECT_EQ(again.color.samples, first.color.samples);
     EXPECT_EQ(again.u, first.u);
