@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/contact_sheet.hpp"
 #include "core/error.hpp"
+#include "core/html.hpp"
 #include "core/image_io.hpp"
 #include "cpu/frame_io.hpp"
 #include "frame_renderer.hpp"
@@ -31,29 +32,6 @@ struct GalleryEntry {
     FrameStats stats;
     ImageF display;  // the PNG's pixels, for the contact sheet
 };
-
-std::string html_escape(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '&':
-                out += "&amp;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 std::string gallery_html(const Scene& scene, const std::vector<GalleryEntry>& entries) {
     const SceneDescription& d = scene.description;

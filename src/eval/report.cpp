@@ -1,4 +1,5 @@
 #include "eval/report.hpp"
+#include "core/html.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,29 +25,6 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
             throw Error("cannot write '" + path.string() + "'");
         }
     });
-}
-
-std::string html_escape(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '&':
-                out += "&amp;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
 }
 
 // RFC 4180: a field with a comma, quote or line break is quoted, its quotes doubled.
