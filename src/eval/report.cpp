@@ -1,5 +1,4 @@
 #include "eval/report.hpp"
-#include "core/html.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/html.hpp"
 #include "eval/heatmap.hpp"
 
 namespace parallax {
