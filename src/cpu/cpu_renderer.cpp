@@ -9,18 +9,10 @@
 namespace parallax {
 namespace {
 
-struct PixelResult {
-    glm::vec3 color;
-    glm::vec2 uv;
-    float depth;
-    int fetches;
-    int shading_fetches;
-};
-
 // Fragment stage of one covered pixel: the technique, then shading at the seen texel.
-PixelResult shade_pixel(const Scene& scene, shader::sampler2D material,
-                        const shader::TechniqueParams& technique_params,
-                        const shader::ShadingInputs& shading, const SurfaceFragment& f) {
+CoveredPixel shade_pixel(const Scene& scene, shader::sampler2D material,
+                         const shader::TechniqueParams& technique_params,
+                         const shader::ShadingInputs& shading, const SurfaceFragment& f) {
     using namespace shader;
     TechniqueParams params = technique_params;
     params.lod = f.lod;
@@ -39,7 +31,8 @@ PixelResult shade_pixel(const Scene& scene, shader::sampler2D material,
     s.light_radiance = radiance_at(light, seen);
     int shading_fetches = 0;
     const vec3 color = shade_blinn_phong(material, hit.uv, params.lod, s, shading_fetches);
-    return {color, hit.uv, f.eye_distance + below, hit.fetches, shading_fetches};
+    // No technique self-shadows yet.
+    return {color, hit.uv, f.eye_distance + below, hit.fetches, false, shading_fetches};
 }
 
 }  // namespace
@@ -75,16 +68,8 @@ void render_cpu(const Scene& scene, Frame& frame) {
                     write_background(frame, i);
                     continue;
                 }
-                const PixelResult p = shade_pixel(scene, material, params, shading, f);
-                frame.color.samples[i * 3 + 0] = p.color.r;
-                frame.color.samples[i * 3 + 1] = p.color.g;
-                frame.color.samples[i * 3 + 2] = p.color.b;
-                frame.u[i] = p.uv.x;
-                frame.v[i] = p.uv.y;
-                frame.depth[i] = p.depth;
-                frame.mask[i] = 1.0f;
-                frame.fetches[i] = float(p.fetches);
-                frame.shadow[i] = 0.0f;  // no technique self-shadows yet
+                const CoveredPixel p = shade_pixel(scene, material, params, shading, f);
+                write_covered(frame, i, p);
                 tile_shading_fetches += p.shading_fetches;
             }
         }

@@ -33,6 +33,18 @@ void write_background(Frame& frame, std::size_t i) {
     frame.shadow[i] = 0.0f;
 }
 
+void write_covered(Frame& frame, std::size_t i, const CoveredPixel& p) {
+    frame.color.samples[i * 3 + 0] = p.color.r;
+    frame.color.samples[i * 3 + 1] = p.color.g;
+    frame.color.samples[i * 3 + 2] = p.color.b;
+    frame.u[i] = p.uv.x;
+    frame.v[i] = p.uv.y;
+    frame.depth[i] = p.depth;
+    frame.mask[i] = 1.0f;
+    frame.fetches[i] = float(p.fetches);
+    frame.shadow[i] = p.shadowed ? 1.0f : 0.0f;
+}
+
 void finish_stats(Frame& frame, std::int64_t shading_fetches) {
     FrameStats& s = frame.stats;
     double fetch_sum = 0.0;

@@ -44,6 +44,19 @@ void prepare_frame(Frame& frame, const Scene& scene);
 // An uncovered pixel: background colour, zero in every AOV.
 void write_background(Frame& frame, std::size_t pixel);
 
+// What a renderer found at a covered pixel.
+struct CoveredPixel {
+    glm::vec3 color{0.0f};  // linear RGB
+    glm::vec2 uv{0.0f};     // seen uv, unwrapped
+    float depth = 0.0f;     // eye distance to the seen point
+    int fetches = 0;        // technique fetches (0 for truth, which finds its hit without them)
+    bool shadowed = false;  // the seen point is self-shadowed
+    int shading_fetches = 0;
+};
+
+// A covered pixel: its colour and AOVs (mask 1).
+void write_covered(Frame& frame, std::size_t pixel, const CoveredPixel& p);
+
 // Covered pixels and mean/max technique fetches from the planes; `shading_fetches` is the
 // frame's total of shading fetches.
 void finish_stats(Frame& frame, std::int64_t shading_fetches);

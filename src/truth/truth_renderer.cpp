@@ -54,14 +54,6 @@ class PixelRays {
     float near_ = 0.0f;
 };
 
-struct PixelResult {
-    glm::vec3 color;
-    glm::vec2 uv;
-    float depth;
-    bool shadowed;
-    int shading_fetches;
-};
-
 // The micro-triangle's corners, world units.
 void micro_triangle(const MicroMesh& mesh, std::uint32_t primitive, glm::vec3 corner[3]) {
     for (int k = 0; k < 3; ++k) {
@@ -118,9 +110,9 @@ bool occluded(RTCScene scene, const Light& light, glm::vec3 point, const glm::ve
 
 // Shading of a hit on micro-triangle `primitive` at Embree's barycentrics (u, v): the base frame
 // and uv there, the same shading as every technique, with the shadow ray's answer.
-PixelResult shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScene rtc_scene,
-                      shader::sampler2D material, const shader::ShadingInputs& shading,
-                      glm::vec3 eye, std::uint32_t primitive, float u, float v, float lod) {
+CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScene rtc_scene,
+                       shader::sampler2D material, const shader::ShadingInputs& shading,
+                       glm::vec3 eye, std::uint32_t primitive, float u, float v, float lod) {
     const Varyings base = truth.mesh.base_varyings(primitive, u, v);
     glm::vec3 corner[3];
     micro_triangle(truth.mesh, primitive, corner);
@@ -144,9 +136,10 @@ PixelResult shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScen
     s.light_ts = to_tangent_space(frame, direction_to_light(light, point));
     s.light_radiance = radiance_at(light, point);
     s.light_visibility = shadowed && scene.description.shadows ? 0.0f : 1.0f;
-    int fetches = 0;
-    const glm::vec3 color = shader::shade_blinn_phong(material, base.uv, lod, s, fetches);
-    return {color, base.uv, eye_distance, shadowed, fetches};
+    int shading_fetches = 0;
+    const glm::vec3 color = shader::shade_blinn_phong(material, base.uv, lod, s, shading_fetches);
+    // Truth finds its hit without the texture: no technique fetches.
+    return {color, base.uv, eye_distance, 0, shadowed, shading_fetches};
 }
 
 }  // namespace
@@ -200,17 +193,9 @@ void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame) {
                 // where the coarse mesh covers the pixel (level 0 on the thin outline where only
                 // truth does).
                 const float lod = tile.fragment(x, y, f) ? f.lod : 0.0f;
-                const PixelResult p = shade_hit(scene, t, rtc_scene, material, shading, rays.eye(),
-                                                ray.hit.primID, ray.hit.u, ray.hit.v, lod);
-                frame.color.samples[i * 3 + 0] = p.color.r;
-                frame.color.samples[i * 3 + 1] = p.color.g;
-                frame.color.samples[i * 3 + 2] = p.color.b;
-                frame.u[i] = p.uv.x;
-                frame.v[i] = p.uv.y;
-                frame.depth[i] = p.depth;
-                frame.mask[i] = 1.0f;
-                frame.fetches[i] = 0.0f;  // truth finds its hit without the texture
-                frame.shadow[i] = p.shadowed ? 1.0f : 0.0f;
+                const CoveredPixel p = shade_hit(scene, t, rtc_scene, material, shading, rays.eye(),
+                                                 ray.hit.primID, ray.hit.u, ray.hit.v, lod);
+                write_covered(frame, i, p);
                 tile_shading_fetches += p.shading_fetches;
             }
         }
