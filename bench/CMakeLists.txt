@@ -5,3 +5,11 @@ parallax_warnings(parallax_bench)
 add_executable(parallax_truth_bench truth_bench.cpp)
 target_link_libraries(parallax_truth_bench PRIVATE parallax_core benchmark::benchmark)
 parallax_warnings(parallax_truth_bench)
+
+add_executable(parallax_vdm_bake_bench vdm_bake_bench.cpp)
+target_link_libraries(parallax_vdm_bake_bench PRIVATE parallax_core benchmark::benchmark)
+parallax_warnings(parallax_vdm_bake_bench)
+
+add_executable(parallax_vdm_compression_sweep vdm_compression_sweep.cpp)
+target_link_libraries(parallax_vdm_compression_sweep PRIVATE parallax_core)
+parallax_warnings(parallax_vdm_compression_sweep)

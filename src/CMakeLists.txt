@@ -1,11 +1,13 @@
 # The library: core (GLSL compat, images, materials, meshes, scene), cpu (renderer), truth
-# (Embree ground truth), eval (metrics, sweeps, report), and the shared technique code from
-# shaders/ compiled as C++. Sources are globbed per folder so that
-# adding a file to a module needs no edit here; CONFIGURE_DEPENDS re-globs on build.
+# (Embree ground truth), bake (precomputed technique data: the VDM table), eval (metrics,
+# sweeps, report), gpu, and the shared technique code from shaders/ compiled as C++. Sources are
+# globbed per folder so that adding a file to a module needs no edit here; CONFIGURE_DEPENDS
+# re-globs on build.
 file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 file(GLOB cpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
 file(GLOB truth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/truth/*.cpp)
 file(GLOB eval_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
+file(GLOB bake_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bake/*.cpp)
 file(GLOB gpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -31,12 +33,12 @@ file(CONFIGURE OUTPUT ${generated_dir}/shared_types.inc CONTENT "${shared_types_
 file(CONFIGURE OUTPUT ${generated_dir}/shared_functions.inc CONTENT "${shared_functions_inc}")
 
 add_library(parallax_core STATIC ${core_sources} ${cpu_sources} ${truth_sources} ${eval_sources}
-            ${gpu_sources}
+            ${bake_sources} ${gpu_sources}
             ${generated_dir}/embedded_shaders.cpp)
 target_include_directories(parallax_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${generated_dir})
 target_compile_definitions(parallax_core PUBLIC GLM_FORCE_SWIZZLE GLM_FORCE_INTRINSICS GLM_FORCE_CTOR_INIT
                            PARALLAX_VERSION="${PROJECT_VERSION}")
 target_compile_options(parallax_core PUBLIC -march=x86-64-v2)
 target_link_libraries(parallax_core PUBLIC glm::glm PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json
-                      fmt::fmt TBB::tbb embree PkgConfig::WEBP PkgConfig::EPOXY)
+                      fmt::fmt TBB::tbb embree Eigen3::Eigen PkgConfig::WEBP PkgConfig::EPOXY)
 parallax_warnings(parallax_core)

@@ -1,6 +1,6 @@
 # One GoogleTest executable per *_test.cpp; the folder gives the CTest label, so a developer can
-# run a subset: ctest -L unit | technique | glsl | render | cli | truth | eval | report | gpu |
-# view.
+# run a subset: ctest -L unit | technique | glsl | render | cli | truth | bake | eval | report |
+# gpu | view.
 include(GoogleTest)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
@@ -27,6 +27,7 @@ parallax_test_folder(glsl glsl)
 parallax_test_folder(render render)
 parallax_test_folder(cli cli)
 parallax_test_folder(truth truth)
+parallax_test_folder(bake bake)
 parallax_test_folder(eval eval)
 parallax_test_folder(report report)
 parallax_test_folder(gpu gpu)

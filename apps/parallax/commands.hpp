@@ -33,7 +33,8 @@ struct SceneFlags {
     int min_layers = 8;
     int max_layers = 32;
     int iterations = 4;
-    bool shadows = false;
+    std::string shadows;    // --shadows [METHOD]: "" or "own", "vdm", "rays"
+    std::string vdm_table;  // --vdm-table FILE (not part of the description: where vdm's data is)
 
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
@@ -49,6 +50,7 @@ Action add_compare_command(CLI::App& app);
 Action add_techniques_command(CLI::App& app);
 Action add_view_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
+Action add_bake_command(CLI::App& app);
 
 // Throws parallax::Error when `output` is one of `inputs`, lacks the extension, or its folder
 // is missing; `flag` names the flag in the message.

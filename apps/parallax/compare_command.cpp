@@ -17,6 +17,7 @@
 #include "core/parse.hpp"
 #include "eval/report.hpp"
 #include "eval/sweep.hpp"
+#include "frame_renderer.hpp"
 
 namespace parallax::cli {
 
@@ -33,6 +34,7 @@ struct CompareFlags {
     float distance = 0.0f;
     int animation_frames = 0;
     std::string out_dir = "compare";
+    std::string backend = "cpu";
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
     bool has(const char* name) const {
@@ -93,6 +95,17 @@ std::vector<Technique> parse_techniques(const std::string& text) {
     return techniques;  // validate() rejects truth with its own message
 }
 
+// --backend, checked in the words of render's (FrameRenderer). Neither preset sets it.
+SweepBackend parse_backend(const std::string& text) {
+    if (text == "cpu") {
+        return SweepBackend::cpu;
+    }
+    if (text == "gpu") {
+        return SweepBackend::gpu;
+    }
+    throw Error("--backend: expected cpu or gpu, got '" + text + "'");
+}
+
 // The preset (--quick or the full sweep) with every given flag applied on top.
 SweepSpec describe(const CompareFlags& f) {
     SweepSpec s = f.quick ? quick_sweep() : full_sweep();
@@ -127,6 +140,7 @@ SweepSpec describe(const CompareFlags& f) {
         s.distance = f.distance;
     if (f.has("--animation-frames"))
         s.animation_frames = f.animation_frames;
+    s.backend = parse_backend(f.backend);
     validate(s);
     return s;
 }
@@ -311,6 +325,7 @@ Action add_compare_command(CLI::App& app) {
                          "Output folder: created, or replaced if it holds an earlier "
                          "compare's output")
             ->capture_default_str());
+    add_backend_flag(*compare, flags->backend);
     return [flags] {
         const SweepSpec spec = describe(*flags);
         const fs::path target = target_folder(flags->out_dir);
@@ -322,8 +337,9 @@ Action add_compare_command(CLI::App& app) {
         staging.commit();
 
         const std::vector<VariantSummary> summary = summarize(result.rows);
-        std::printf("best by mean uv error (of %zu variants, %zu frames, %.1f s):\n",
-                    summary.size(), result.rows.size(), result.total_seconds);
+        std::printf("best by mean uv error (of %zu variants, %zu frames on %s, %.1f s):\n",
+                    summary.size(), result.rows.size(), result.renderer.c_str(),
+                    result.total_seconds);
         for (std::size_t i = 0; i < std::min<std::size_t>(3, summary.size()); ++i) {
             const VariantSummary& v = summary[i];
             std::printf("  %zu. %-26s %8.3f texels  %7.1f fetches/pixel\n", i + 1,

@@ -18,8 +18,9 @@ std::string surface_key(const Scene& scene) {
 
 }  // namespace
 
-FrameRenderer::FrameRenderer(const std::string& backend, TruthOptions truth_options)
-    : truth_options_(truth_options) {
+FrameRenderer::FrameRenderer(const std::string& backend, TruthOptions truth_options,
+                             VdmSourceOptions vdm_options)
+    : truth_options_(truth_options), vdm_options_(std::move(vdm_options)) {
     if (backend == "gpu") {
         gpu_ = std::make_unique<GpuRenderer>();
     } else if (backend != "cpu") {
@@ -27,7 +28,25 @@ FrameRenderer::FrameRenderer(const std::string& backend, TruthOptions truth_opti
     }
 }
 
+void FrameRenderer::attach_table(Scene& scene) {
+    if (scene.description.technique != Technique::vdm || scene.vdm) {
+        return;
+    }
+    const std::string key =
+        std::to_string(scene.material.hash) + "|" + std::to_string(scene.description.depth_scale);
+    if (!vdm_ || key != vdm_key_) {
+        vdm_ = vdm_for_scene(scene, vdm_options_);
+        vdm_key_ = key;
+    }
+    scene.vdm = vdm_;
+}
+
 Frame FrameRenderer::render(const Scene& scene) {
+    if (scene.description.technique == Technique::vdm && !scene.vdm) {
+        Scene with_table = scene;
+        attach_table(with_table);
+        return render(with_table);
+    }
     if (scene.description.technique == Technique::truth) {
         const std::string key = surface_key(scene);
         if (!truth_ || key != truth_key_) {

@@ -102,7 +102,9 @@ Action add_gallery_command(CLI::App& app) {
         const std::vector<std::string> inputs = flags->scene.input_files();
 
         Scene scene = build_scene(description);
-        FrameRenderer renderer(flags->backend);
+        VdmSourceOptions vdm;
+        vdm.table_file = flags->scene.vdm_table;
+        FrameRenderer renderer(flags->backend, {}, vdm);
         std::vector<GalleryEntry> entries;
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const TechniqueInfo& t = *chosen[i];
@@ -115,6 +117,7 @@ Action add_gallery_command(CLI::App& app) {
             for (const auto& path : {outputs.color, outputs.aov, outputs.sidecar}) {
                 check_output_path(path.string(), path.extension().string(), "--out-dir", inputs);
             }
+            renderer.attach_table(scene);
             const Frame frame = renderer.render(scene);
             write_frame(scene, frame, outputs);
             entries.push_back(

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     const parallax::cli::Action techniques = parallax::cli::add_techniques_command(app);
     const parallax::cli::Action view = parallax::cli::add_view_command(app);
     const parallax::cli::Action bench = parallax::cli::add_bench_command(app);
+    const parallax::cli::Action bake = parallax::cli::add_bake_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
             view();
         } else if (app.got_subcommand("bench")) {
             bench();
+        } else if (app.got_subcommand("bake")) {
+            bake();
         } else {
             techniques();
         }

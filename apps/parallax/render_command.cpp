@@ -62,8 +62,11 @@ Action add_render_command(CLI::App& app) {
             throw Error("--truth-density: expected a number in [1, 8], got " +
                         std::to_string(flags->truth_density));
         }
-        const Scene scene = build_scene(description);
-        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density});
+        Scene scene = build_scene(description);
+        VdmSourceOptions vdm;
+        vdm.table_file = flags->scene.vdm_table;
+        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density}, vdm);
+        renderer.attach_table(scene);
         const Frame frame = renderer.render(scene);
         write_frame(scene, frame, outputs);
         if (!flags->quiet) {

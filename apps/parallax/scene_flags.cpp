@@ -64,9 +64,15 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
             ->capture_default_str());
     add(app.add_option("--iterations", iterations, "parallax-slope: tangent-plane iterations")
             ->capture_default_str());
-    add(app.add_flag("--shadows", shadows,
-                     "Self-shadowing in the colour where the technique has it (truth: shadow "
-                     "rays); the shadow AOV is written either way"));
+    add(app.add_option("--shadows", shadows,
+                       "Self-shadowing in the colour by the technique's own method: vdm (its "
+                       "table test, --technique vdm) or rays (truth's shadow rays); without a "
+                       "value, the technique's own")
+            ->expected(0, 1));
+    add(app.add_option("--vdm-table", vdm_table,
+                       "vdm: table file from `parallax bake vdm` (default: bake once into the "
+                       "cache and reuse)")
+            ->check(CLI::ExistingFile));
 }
 
 namespace {
@@ -75,6 +81,23 @@ bool given(const std::vector<CLI::Option*>& options, const std::string& name) {
     return std::any_of(options.begin(), options.end(), [&](const CLI::Option* o) {
         return o->get_name() == name && o->count() > 0;
     });
+}
+
+// --shadows METHOD must be the technique's own: only vdm and truth self-shadow.
+void check_shadow_method(const std::string& method, Technique technique) {
+    if (method.empty() || method == "own") {
+        return;
+    }
+    Technique owner = Technique::vdm;
+    if (method == "rays") {
+        owner = Technique::truth;
+    } else if (method != "vdm") {
+        throw Error("--shadows: expected vdm or rays (or no value), got '" + method + "'");
+    }
+    if (technique != owner) {
+        throw Error("--shadows " + method + " is the self-shadowing of --technique " +
+                    technique_info(owner).name + ", not of " + technique_info(technique).name);
+    }
 }
 
 bool is_builtin(const std::string& name) {
@@ -148,6 +171,10 @@ SceneDescription SceneFlags::describe() const {
         s.min_layers = s.max_layers = layers;
     if (has("--iterations"))
         s.iterations = iterations;
+    if (has("--shadows")) {
+        s.shadows = true;
+        check_shadow_method(shadows, s.technique);
+    }
     validate(s);
     return s;
 }
@@ -155,7 +182,7 @@ SceneDescription SceneFlags::describe() const {
 std::vector<std::string> SceneFlags::input_files() const {
     std::vector<std::string> files;
     for (const std::string& f :
-         {scene_file, is_builtin(material) ? std::string() : material, height_map}) {
+         {scene_file, is_builtin(material) ? std::string() : material, height_map, vdm_table}) {
         if (!f.empty())
             files.push_back(f);
     }

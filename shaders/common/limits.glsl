@@ -12,3 +12,5 @@ const float MIN_VIEW_COSINE = 0.001f;
 // A point light closer than this (world units) is treated as this far, so a surface point at
 // the light's position still gets finite radiance and a direction (+y there).
 const float MIN_LIGHT_DISTANCE = 0.0001f;
+// Factor layers of the VDM table (4 components each): the rank is at most 4 * MAX_VDM_GROUPS.
+const int MAX_VDM_GROUPS = 32;

@@ -21,6 +21,21 @@ struct TraceResult {
                    // ray (uv = uv0 + (1 - height) * full_depth_offset), so the depth AOV is
                    // the eye distance along the pixel's ray.
     int fetches;   // texture fetches spent finding it
+    bool hit;      // false: the view ray leaves the shell without meeting the surface (only
+                   // vdm says so): the pixel is outside the silhouette and is discarded
+};
+
+// The VDM table's sampling and factorization (src/bake/vdm_table.hpp owns the axes,
+// docs/techniques/vdm.md the texture layout). Its textures are sampler2DArray parameters.
+struct VdmParams {
+    int polar_count;        // θ_k = k / (polar_count - 1) * max_polar
+    int azimuth_count;      // φ_j = j * 2π / azimuth_count
+    int curvature_count;    // c_i = (i - (count/2 - 1)) / (count/2) * max_curvature
+    int groups;             // components of t / 4: weight layers [0, groups)
+    int silhouette_groups;  // components of the max-polar map / 4: the next weight layers
+    float max_polar;        // radians
+    float max_curvature;    // 1/uv units
+    float shadow_bias;      // depth fraction the light ray's hit may fall short of the point
 };
 
 // Blinn-Phong inputs (shading.glsl), all in texture space.

@@ -16,6 +16,14 @@ TraceResult trace_result(vec2 uv, float height, int fetches) {
     r.uv = uv;
     r.height = height;
     r.fetches = fetches;
+    r.hit = true;
+    return r;
+}
+
+// No hit: the view ray leaves the shell (a silhouette); uv and height are those of the top.
+TraceResult no_hit_result(vec2 uv, int fetches) {
+    TraceResult r = trace_result(uv, 1.0f, fetches);
+    r.hit = false;
     return r;
 }
 

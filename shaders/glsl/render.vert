@@ -5,12 +5,14 @@ layout(location = 2) in vec3 a_tangent;
 layout(location = 3) in float a_bitangent_sign;
 layout(location = 4) in vec2 a_uv;
 layout(location = 5) in float a_uv_scale;
+layout(location = 6) in vec3 a_shape;  // tangent_shape_operator (src/core/mesh.hpp)
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;  // inverse transpose of the model's linear part
 uniform mat4 u_view_projection;
 uniform mat3 u_uv_transform;
 uniform float u_uv_factor;  // world length of a uv unit after the transforms, per unit before
+uniform float u_uv_tiling;  // uv units after the uv transform per unit before
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -18,6 +20,7 @@ out vec3 v_tangent;
 out float v_bitangent_sign;
 out vec2 v_uv;
 out float v_uv_scale;
+out vec3 v_shape;
 
 void main() {
     vec4 world = u_model * vec4(a_position, 1.0f);
@@ -28,4 +31,5 @@ void main() {
     v_bitangent_sign = a_bitangent_sign;
     v_uv = vec2(u_uv_transform * vec3(a_uv, 1.0f));
     v_uv_scale = a_uv_scale * u_uv_factor;
+    v_shape = a_shape / u_uv_tiling;
 }

@@ -26,6 +26,11 @@ struct sampler2D {
     const Texture2D* texture = nullptr;
 };
 
+// GLSL's sampler2DArray.
+struct sampler2DArray {
+    const Texture2DArray* texture = nullptr;
+};
+
 namespace detail {
 
 inline int wrap_coordinate(int i, int size, Wrap wrap) {
@@ -85,7 +90,37 @@ inline vec2 finite_or_zero(vec2 uv) {
     return vec2(std::isfinite(uv.x) ? uv.x : 0.0f, std::isfinite(uv.y) ? uv.y : 0.0f);
 }
 
+// One layer of an array texture, filtered like sample_level but with a wrap mode per axis.
+inline vec4 sample_layer(const Texture2DArray& t, int layer, vec2 uv) {
+    const vec4* texels = &t.texels[std::size_t(layer) * t.width * t.height];
+    const auto at = [&](int x, int y) {
+        return texels[std::size_t(wrap_coordinate(y, t.height, t.wrap_t)) * t.width +
+                      wrap_coordinate(x, t.width, t.wrap_s)];
+    };
+    const float x = bounded_coordinate(uv.x, t.wrap_s) * float(t.width);
+    const float y = bounded_coordinate(uv.y, t.wrap_t) * float(t.height);
+    if (t.filter == Filter::nearest) {
+        return at(int(std::floor(x)), int(std::floor(y)));
+    }
+    const float x0 = std::floor(x - 0.5f);
+    const float y0 = std::floor(y - 0.5f);
+    const float ax = x - 0.5f - x0;
+    const float ay = y - 0.5f - y0;
+    const int i = int(x0);
+    const int j = int(y0);
+    return mix(mix(at(i, j), at(i + 1, j), ax), mix(at(i, j + 1), at(i + 1, j + 1), ax), ay);
+}
+
 }  // namespace detail
+
+// GL 4.5 section 8.14.2 for arrays: the layer is clamp(floor(layer + 0.5), 0, layers - 1), and
+// the texture has no mips here, so the LOD selects nothing.
+inline vec4 textureLod(sampler2DArray s, vec3 uv_layer, float /*lod*/) {
+    const Texture2DArray& t = *s.texture;
+    const float layer = std::isfinite(uv_layer.z) ? std::floor(uv_layer.z + 0.5f) : 0.0f;
+    const int clamped = int(std::fmin(std::fmax(layer, 0.0f), float(t.layers - 1)));
+    return detail::sample_layer(t, clamped, detail::finite_or_zero(vec2(uv_layer)));
+}
 
 // GL 4.5 section 8.14.1-8.14.3: lambda <= 0 magnifies from level 0; otherwise the mipmap
 // filter picks or blends levels floor(lambda) and floor(lambda) + 1, clamped to the chain.

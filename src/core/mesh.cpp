@@ -57,4 +57,15 @@ Mesh make_mesh(std::string_view name, const MeshOptions& options) {
     return mesh;
 }
 
+glm::vec3 tangent_shape_operator(const Vertex& v) {
+    const glm::vec3 bitangent = v.bitangent_sign * glm::cross(v.normal, v.tangent);
+    const glm::vec2 d1(glm::dot(v.principal_dir1, v.tangent),
+                       glm::dot(v.principal_dir1, bitangent));
+    const glm::vec3 dir2 = glm::cross(v.normal, v.principal_dir1);
+    const glm::vec2 d2(glm::dot(dir2, v.tangent), glm::dot(dir2, bitangent));
+    const glm::vec3 ii = v.k1 * glm::vec3(d1.x * d1.x, d1.x * d1.y, d1.y * d1.y) +
+                         v.k2 * glm::vec3(d2.x * d2.x, d2.x * d2.y, d2.y * d2.y);
+    return ii * v.uv_scale;
+}
+
 }  // namespace parallax

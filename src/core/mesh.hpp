@@ -47,6 +47,14 @@ struct MeshOptions {
 // options.segments is outside [kMinSegments, kMaxSegments].
 Mesh make_mesh(std::string_view name, const MeshOptions& options = {});
 
-std::vector<std::string> mesh_names();  // plane, cube, sphere, cylinder, torus
+std::vector<std::string> mesh_names();
+
+// The shape operator (second fundamental form) at `v` in its tangent frame (T, B = sign N x T),
+// per uv unit of the mesh's own uv: (xx, xy, yy) = uv_scale * (k1 d1 d1^T + k2 d2 d2^T), d1 the
+// principal direction 1 and d2 = N x d1 in (T, B) coordinates. The normal curvature along a
+// unit tangent-space direction w is w^T II w (Euler's formula for any frame), convex positive;
+// it is what the VDM table is indexed by (src/bake/vdm_table.hpp). A uv transform that tiles
+// the texture n times divides it by n (renderers apply that).
+glm::vec3 tangent_shape_operator(const Vertex& v);  // plane, cube, sphere, cylinder, torus
 
 }  // namespace parallax

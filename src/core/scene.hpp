@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -64,6 +65,8 @@ SceneDescription load_scene_file(const std::filesystem::path& path, const SceneD
 // naming the flag and the accepted range.
 void validate(const SceneDescription& scene);
 
+struct VdmTextures;  // src/bake/vdm_textures.hpp
+
 // The built scene: the renderers read only this.
 struct Scene {
     SceneDescription description;
@@ -71,6 +74,9 @@ struct Scene {
     Texture2D texture;  // the material as a mip-mapped, repeat-wrapped, trilinear texture
     Mesh mesh;
     glm::mat3 uv_transform{1.0f};  // applied to mesh uv: uv' = (uv_transform * (uv, 1)).xy
+    // The baked table of technique vdm (the CLI loads or bakes it: apps/parallax/vdm_source);
+    // build_scene leaves it empty, and renderers refuse vdm without it.
+    std::shared_ptr<const VdmTextures> vdm;
 };
 
 Scene build_scene(const SceneDescription& description);

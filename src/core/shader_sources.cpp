@@ -83,4 +83,13 @@ std::string AssembledGlsl::name_files_in_log(const std::string& log) const {
     return out + log.substr(last);
 }
 
+std::string technique_defines(Technique t) {
+    std::string defines =
+        std::string("#define TECHNIQUE_FUNCTION ") + technique_info(t).glsl_function + "\n";
+    if (t == Technique::vdm) {
+        defines += "#define TECHNIQUE_VDM 1\n";
+    }
+    return defines;
+}
+
 }  // namespace parallax

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/techniques.hpp"
+
 namespace parallax {
 
 struct ShaderFile {
@@ -40,6 +42,10 @@ struct AssembledGlsl {
 // shared.list in order, then each of `glue_files` (e.g. "glsl/render.frag").
 AssembledGlsl assemble_glsl(const std::string& defines = "",
                             const std::vector<std::string>& glue_files = {});
+
+// The defines that make shaders/glsl/render.frag call technique `t`: TECHNIQUE_FUNCTION (its
+// glsl_function), and TECHNIQUE_VDM for vdm, whose call takes the table's textures.
+std::string technique_defines(Technique t);
 
 // assemble_glsl(defines, glue_files).source.
 std::string assemble_shared_glsl(const std::string& defines = "",

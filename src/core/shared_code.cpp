@@ -12,7 +12,8 @@ namespace parallax::shader {
 
 #include "shared_functions.inc"
 
-TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p,
+                  const TechniqueExtras& extras) {
     switch (t) {
         case Technique::none:
             return trace_none(material, uv, view_ts, p);
@@ -28,6 +29,12 @@ TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, Techni
             return trace_steep(material, uv, view_ts, p);
         case Technique::pom:
             return trace_pom(material, uv, view_ts, p);
+        case Technique::vdm:
+            if (extras.vdm == nullptr) {
+                throw Error("technique 'vdm' needs its table (parallax bake vdm)");
+            }
+            return trace_vdm(extras.vdm->weights, extras.vdm->functions, extras.vdm->silhouette, uv,
+                             view_ts, extras.shape_ts, p, extras.vdm->params);
         case Technique::truth:
             break;
     }

@@ -8,8 +8,32 @@
 
 namespace parallax::shader {
 
-// Runs technique `t`'s trace_<name> function from shaders/techniques/.
-TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p);
+// A VDM table as the shared code samples it (shaders/techniques/vdm.glsl; src/bake/vdm_textures
+// builds one from a compressed table).
+struct VdmSamplers {
+    sampler2DArray weights;
+    sampler2DArray functions;
+    sampler2DArray silhouette;
+    VdmParams params;
+};
+
+// What a technique reads besides the material and the view: the base surface's shape operator
+// (xx, xy, yy in the tangent frame, 1/uv units; only vdm reads it) and baked tables.
+struct TechniqueExtras {
+    vec3 shape_ts{0.0f};
+    const VdmSamplers* vdm = nullptr;  // required by vdm
+};
+
+// Runs technique `t`'s trace_<name> function from shaders/techniques/. Throws parallax::Error
+// for truth (not shared code) and for vdm without extras.vdm.
+TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p,
+                  const TechniqueExtras& extras = {});
+
+// shaders/techniques/vdm.glsl.
+bool vdm_in_shadow(sampler2DArray weights, sampler2DArray functions, sampler2DArray silhouette,
+                   vec2 hit_uv, float hit_height, vec3 light_ts, vec3 shape_ts, TechniqueParams p,
+                   VdmParams q, INOUT(int) fetches);
+float normal_curvature(vec3 shape_ts, vec2 w);
 
 // shaders/common/footprint.glsl.
 float footprint_lod(vec2 texture_size, vec2 duv_dx, vec2 duv_dy);

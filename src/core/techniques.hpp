@@ -10,7 +10,17 @@
 
 namespace parallax {
 
-enum class Technique { none, bump, parallax, parallax_limited, parallax_slope, steep, pom, truth };
+enum class Technique {
+    none,
+    bump,
+    parallax,
+    parallax_limited,
+    parallax_slope,
+    steep,
+    pom,
+    vdm,
+    truth
+};
 
 struct TechniqueInfo {
     Technique id;
@@ -22,11 +32,15 @@ struct TechniqueInfo {
     bool bump_normal;           // shading perturbs the normal from D_u, D_v (false for `none`)
     bool moves_uv;              // the seen texel can differ from the one under the pixel
     bool shared_shader;         // written in shaders/ (false: `truth`, ray traced on the CPU)
+    bool baked;                 // reads a table baked beforehand (`vdm`: src/bake/), not only
+                                // the material, so callers must supply it
 };
 
 std::span<const TechniqueInfo> all_techniques();
 // The techniques written in the shared GLSL/C++ code: all but `truth`.
 std::vector<TechniqueInfo> shader_techniques();
+// The shared-code techniques that read nothing but the material (all but `vdm` and `truth`).
+std::vector<TechniqueInfo> material_only_techniques();
 const TechniqueInfo& technique_info(Technique t);
 // Throws parallax::Error listing the valid names when `name` is none of them.
 Technique technique_from_name(std::string_view name);

@@ -27,6 +27,19 @@ struct Texture2D {
     MipFilter mip_filter = MipFilter::linear;
 };
 
+// GL_TEXTURE_2D_ARRAY without mips: `layers` images of width x height, filtered within a layer
+// only (a layer index is rounded, never blended), with a wrap mode per axis as GL's sampler has.
+// The VDM table's factors live in these (docs/techniques/vdm.md).
+struct Texture2DArray {
+    int width = 0;
+    int height = 0;
+    int layers = 0;
+    std::vector<glm::vec4> texels;  // [(layer * height + y) * width + x]
+    Wrap wrap_s = Wrap::repeat;     // along x
+    Wrap wrap_t = Wrap::repeat;     // along y
+    Filter filter = Filter::linear;
+};
+
 // Builds the full mip chain of `image` (1 to 4 channels; missing channels read as GL does:
 // G = B = 0, A = 1). Image row 0 is the top of the picture; it becomes the texture's last row, so
 // uv (0,0) is the bottom-left of the picture as in OpenGL. Each level is the 2x2 box average of

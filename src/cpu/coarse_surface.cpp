@@ -15,8 +15,8 @@ std::vector<ScreenTriangle> transform_mesh(const Scene& scene, const glm::mat4& 
     const glm::mat3 linear(mesh.model);
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
     // One uv unit after the uv transform spans this much less world than before it.
-    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) /
-                            std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
+    const float uv_tiling = std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
+    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) / uv_tiling;
     std::vector<ScreenTriangle> triangles;
     triangles.reserve(mesh.triangles.size());
     for (int i = 0; i < int(mesh.triangles.size()); ++i) {
@@ -32,6 +32,8 @@ std::vector<ScreenTriangle> transform_mesh(const Scene& scene, const glm::mat4& 
             varyings[k].uv = glm::vec2(scene.uv_transform * glm::vec3(v.uv, 1.0f));
             varyings[k].bitangent_sign = v.bitangent_sign;
             varyings[k].uv_scale = v.uv_scale * uv_factor;
+            // Curvature times length is scale-free: the model scale cancels, the tiling not.
+            varyings[k].shape = tangent_shape_operator(v) / uv_tiling;
         }
         setup_triangle(clip, varyings, width, height, i, triangles);
     }
@@ -58,16 +60,37 @@ void CoarseSurface::for_each_tile(const std::function<void(const Tile&)>& shade)
     const int width = scene_->description.width;
     const int height = scene_->description.height;
     const int tile_count = bins_.tiles_x * bins_.tiles_y;
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
-            Tile tile;
-            tile.surface_ = this;
-            for (int index = r.begin(); index != r.end(); ++index) {
-                tile.rect = bins_.rect(index, width, height);
-                rasterize_tile(triangles_, bins_.triangles[index], tile.rect, tile.visible_);
-                shade(tile);
-            }
-        });
+    tbb::parallel_for(tbb::blocked_range<int>(0, tile_count),
+                      [&](const tbb::blocked_range<int>& r) {
+                          Tile tile;
+                          tile.surface_ = this;
+                          for (int index = r.begin(); index != r.end(); ++index) {
+                              tile.rect = bins_.rect(index, width, height);
+                              tile.bin_ = &bins_.triangles[index];
+                              rasterize_tile(triangles_, *tile.bin_, tile.rect, tile.visible_);
+                              shade(tile);
+                          }
+                      });
+}
+
+bool CoarseSurface::Tile::fragment(int x, int y, SurfaceFragment& out) const {
+    const int index = visible_[(y - rect.y0) * (rect.x1 - rect.x0) + (x - rect.x0)];
+    if (index < 0) {
+        return false;
+    }
+    surface_->fragment_on(index, x, y, out);
+    return true;
+}
+
+bool CoarseSurface::Tile::fragment_behind(int x, int y, const SurfaceFragment& front,
+                                          SurfaceFragment& out) const {
+    const int index = covering_triangle_behind(surface_->triangles_, *bin_, x, y, front.ndc_depth,
+                                               front.triangle);
+    if (index < 0) {
+        return false;
+    }
+    surface_->fragment_on(index, x, y, out);
+    return true;
 }
 
 // Fragment setup at the pixel centre: perspective-correct varyings, the re-orthonormalised
@@ -75,15 +98,12 @@ void CoarseSurface::for_each_tile(const std::function<void(const Tile&)>& shade)
 // centre of the pixel's 2x2 quad, on the same triangle's plane (what a GPU quad's fine
 // derivatives see; rows count from the top here and from the bottom in GL, and an even image
 // height keeps the quads aligned).
-bool CoarseSurface::Tile::fragment(int x, int y, SurfaceFragment& out) const {
-    const int index = visible_[(y - rect.y0) * (rect.x1 - rect.x0) + (x - rect.x0)];
-    if (index < 0) {
-        return false;
-    }
-    const ScreenTriangle& t = surface_->triangles_[index];
+void CoarseSurface::fragment_on(int index, int x, int y, SurfaceFragment& out) const {
+    const ScreenTriangle& t = triangles_[index];
     const glm::vec2 centre(float(x) + 0.5f, float(y) + 0.5f);
-    const Varyings f = blend(t.varyings[0], t.varyings[1], t.varyings[2],
-                             perspective_weights(t, screen_weights(t, centre)));
+    const glm::vec3 b = screen_weights(t, centre);
+    const Varyings f =
+        blend(t.varyings[0], t.varyings[1], t.varyings[2], perspective_weights(t, b));
     const auto uv_at = [&](glm::vec2 p) {
         const glm::vec3 w = perspective_weights(t, screen_weights(t, p));
         return t.varyings[0].uv * w.x + t.varyings[1].uv * w.y + t.varyings[2].uv * w.z;
@@ -101,12 +121,14 @@ bool CoarseSurface::Tile::fragment(int x, int y, SurfaceFragment& out) const {
     out.bitangent = (f.bitangent_sign < 0.0f ? -1.0f : 1.0f) * glm::cross(out.normal, out.tangent);
     out.uv = f.uv;
     out.uv_scale = f.uv_scale;
-    const glm::vec3 to_eye = surface_->eye_ - f.world_position;
+    out.shape_ts = f.shape;
+    out.triangle = index;
+    out.ndc_depth = t.ndc_depth[0] * b.x + t.ndc_depth[1] * b.y + t.ndc_depth[2] * b.z;
+    const glm::vec3 to_eye = eye_ - f.world_position;
     out.eye_distance = glm::length(to_eye);
     out.to_eye = to_eye / out.eye_distance;
     out.view_ts = to_tangent_space(out, out.to_eye);
-    out.lod = shader::footprint_lod(surface_->texture_size_, duv_dx, duv_dy);
-    return true;
+    out.lod = shader::footprint_lod(texture_size_, duv_dx, duv_dy);
 }
 
 }  // namespace parallax

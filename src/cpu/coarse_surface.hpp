@@ -24,6 +24,9 @@ struct SurfaceFragment {
     glm::vec3 view_ts;   // to_eye in the tangent frame
     float eye_distance;  // eye to world_position
     float lod;           // footprint_lod of this pixel (shaders/common/footprint.glsl)
+    glm::vec3 shape_ts;  // shape operator in the tangent frame, 1/uv units (mesh.hpp)
+    int triangle;        // the screen triangle it lies on, and its depth there: where to look
+    float ndc_depth;     // for the fragment behind it when a technique discards this one
 };
 
 // Expresses a world-space direction in a fragment's tangent frame.
@@ -37,10 +40,15 @@ class CoarseSurface {
         TileRect rect;
         // The fragment at pixel (x, y) of this tile; false where the mesh does not cover it.
         bool fragment(int x, int y, SurfaceFragment& out) const;
+        // The next fragment behind `front` at pixel (x, y) (what a GPU's depth test keeps when
+        // the front one is discarded); false where nothing else covers the pixel.
+        bool fragment_behind(int x, int y, const SurfaceFragment& front,
+                             SurfaceFragment& out) const;
 
       private:
         friend class CoarseSurface;
         const CoarseSurface* surface_ = nullptr;
+        const std::vector<int>* bin_ = nullptr;
         std::vector<int> visible_;
     };
 
@@ -51,6 +59,9 @@ class CoarseSurface {
     void for_each_tile(const std::function<void(const Tile&)>& shade) const;
 
   private:
+    // Fragment setup of pixel (x, y) on screen triangle `index`.
+    void fragment_on(int index, int x, int y, SurfaceFragment& out) const;
+
     const Scene* scene_;
     glm::vec3 eye_;
     glm::vec2 texture_size_;

@@ -4,19 +4,34 @@
 #include <chrono>
 #include <cmath>
 
+#include <optional>
+
+#include "bake/vdm_textures.hpp"
+#include "core/error.hpp"
 #include "cpu/coarse_surface.hpp"
 
 namespace parallax {
 namespace {
 
-// Fragment stage of one covered pixel: the technique, then shading at the seen texel.
-CoveredPixel shade_pixel(const Scene& scene, shader::sampler2D material,
-                         const shader::TechniqueParams& technique_params,
-                         const shader::ShadingInputs& shading, const SurfaceFragment& f) {
+// Fragment stage of one covered pixel: the technique, then shading at the seen texel. Empty
+// where the technique discards the fragment (a vdm silhouette); the technique's fetches are
+// added to `fetches` either way, so a pixel's count includes what its discarded fragments cost.
+std::optional<CoveredPixel> shade_pixel(const Scene& scene, shader::sampler2D material,
+                                        const shader::TechniqueParams& technique_params,
+                                        const shader::ShadingInputs& shading,
+                                        const shader::TechniqueExtras& frame_extras,
+                                        const SurfaceFragment& f, int& fetches) {
     using namespace shader;
     TechniqueParams params = technique_params;
     params.lod = f.lod;
-    const TraceResult hit = trace(scene.description.technique, material, f.uv, f.view_ts, params);
+    TechniqueExtras extras = frame_extras;
+    extras.shape_ts = f.shape_ts;
+    const Technique technique = scene.description.technique;
+    const TraceResult hit = trace(technique, material, f.uv, f.view_ts, params, extras);
+    fetches += hit.fetches;
+    if (!hit.hit) {
+        return std::nullopt;
+    }
 
     // The seen point lies (1 - D) s below the coarse surface along the view ray (s in world
     // units here), i.e. that over cos(view angle) further from the eye.
@@ -29,10 +44,16 @@ CoveredPixel shade_pixel(const Scene& scene, shader::sampler2D material,
     s.view_ts = f.view_ts;
     s.light_ts = to_tangent_space(f, direction_to_light(light, seen));
     s.light_radiance = radiance_at(light, seen);
+    bool shadowed = false;
+    if (technique == Technique::vdm && scene.description.shadows) {
+        const VdmSamplers& vdm = *extras.vdm;
+        shadowed = vdm_in_shadow(vdm.weights, vdm.functions, vdm.silhouette, hit.uv, hit.height,
+                                 s.light_ts, f.shape_ts, params, vdm.params, fetches);
+        s.light_visibility = shadowed ? 0.0f : 1.0f;
+    }
     int shading_fetches = 0;
     const vec3 color = shade_blinn_phong(material, hit.uv, params.lod, s, shading_fetches);
-    // No technique self-shadows yet.
-    return {color, hit.uv, f.eye_distance + below, hit.fetches, false, shading_fetches};
+    return CoveredPixel{color, hit.uv, f.eye_distance + below, fetches, shadowed, shading_fetches};
 }
 
 }  // namespace
@@ -55,6 +76,15 @@ void render_cpu(const Scene& scene, Frame& frame) {
     const shader::sampler2D material{&scene.texture};
     const shader::TechniqueParams params = technique_params(scene.description);
     const shader::ShadingInputs shading = frame_shading_inputs(scene);
+    shader::TechniqueExtras extras;
+    shader::VdmSamplers vdm;
+    if (scene.description.technique == Technique::vdm) {
+        if (!scene.vdm) {
+            throw Error("technique 'vdm' needs its table: the scene has none");
+        }
+        vdm = scene.vdm->samplers();
+        extras.vdm = &vdm;
+    }
     const int width = scene.description.width;
     std::atomic<std::int64_t> shading_fetches{0};
 
@@ -68,9 +98,22 @@ void render_cpu(const Scene& scene, Frame& frame) {
                     write_background(frame, i);
                     continue;
                 }
-                const CoveredPixel p = shade_pixel(scene, material, params, shading, f);
-                write_covered(frame, i, p);
-                tile_shading_fetches += p.shading_fetches;
+                // A discarded fragment shows the one behind it, as the GPU's depth test does;
+                // each step moves to a farther triangle of the tile's bin, so this ends.
+                int fetches = 0;
+                std::optional<CoveredPixel> p =
+                    shade_pixel(scene, material, params, shading, extras, f, fetches);
+                SurfaceFragment behind;
+                while (!p && tile.fragment_behind(x, y, f, behind)) {
+                    f = behind;
+                    p = shade_pixel(scene, material, params, shading, extras, f, fetches);
+                }
+                if (!p) {
+                    write_background(frame, i);
+                    continue;
+                }
+                write_covered(frame, i, *p);
+                tile_shading_fetches += p->shading_fetches;
             }
         }
         shading_fetches += tile_shading_fetches;

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "bake/vdm_textures.hpp"
 #include "core/atomic_file.hpp"
 #include "core/color.hpp"
 #include "core/error.hpp"
@@ -34,6 +35,23 @@ json matrix_json(const glm::mat3& m) {
 json frame_sidecar(const Scene& scene, const Frame& frame, const FrameOutputs& outputs) {
     const TechniqueInfo& technique = technique_info(scene.description.technique);
     const glm::vec3 eye = scene.description.camera.eye();
+    json technique_json = {
+        {"name", technique.name}, {"paper", technique.paper}, {"data", technique.data}};
+    if (scene.description.technique == Technique::vdm && scene.vdm) {
+        // Which table: enough to find or re-bake it (the cache key is made of these).
+        const VdmLayout& l = scene.vdm->layout;
+        technique_json["vdm_table"] = {
+            {"size", l.size},
+            {"polar_count", l.polar_count},
+            {"azimuth_count", l.azimuth_count},
+            {"curvature_count", l.curvature_count},
+            {"max_polar_degrees", l.max_polar * 180.0 / 3.14159265358979},
+            {"max_curvature", l.max_curvature},
+            {"depth_scale", l.depth_scale},
+            {"rank", scene.vdm->rank},
+            {"silhouette_rank", scene.vdm->silhouette_rank},
+            {"material_hash", scene.vdm->material_hash}};
+    }
     return {
         {"parallax_version", PARALLAX_VERSION},
         {"scene", scene_to_json(scene.description)},
@@ -54,8 +72,7 @@ json frame_sidecar(const Scene& scene, const Frame& frame, const FrameOutputs& o
           {"width", scene.material.rgba.width},
           {"height", scene.material.rgba.height},
           {"hash", scene.material.hash}}},
-        {"technique",
-         {{"name", technique.name}, {"paper", technique.paper}, {"data", technique.data}}},
+        {"technique", technique_json},
         {"stats",
          {{"covered_pixels", frame.stats.covered_pixels},
           {"mean_fetches_per_pixel", frame.stats.mean_fetches},

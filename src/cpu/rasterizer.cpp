@@ -92,4 +92,31 @@ void rasterize_tile(const std::vector<ScreenTriangle>& triangles, const std::vec
     }
 }
 
+int covering_triangle_behind(const std::vector<ScreenTriangle>& triangles,
+                             const std::vector<int>& bin, int x, int y, float front_depth,
+                             int front) {
+    const glm::vec2 centre(float(x) + 0.5f, float(y) + 0.5f);
+    float nearest = std::numeric_limits<float>::infinity();
+    int found = -1;
+    bool after_front = false;  // bin order: an equal depth counts as behind once past `front`
+    for (const int index : bin) {
+        if (index == front) {
+            after_front = true;
+            continue;
+        }
+        const ScreenTriangle& t = triangles[index];
+        const glm::vec3 b = screen_weights(t, centre);
+        if (b.x < 0.0f || b.y < 0.0f || b.z < 0.0f) {
+            continue;
+        }
+        const float z = b.x * t.ndc_depth[0] + b.y * t.ndc_depth[1] + b.z * t.ndc_depth[2];
+        const bool behind = z > front_depth || (z == front_depth && after_front);
+        if (behind && z < nearest && z <= 1.0f) {
+            nearest = z;
+            found = index;
+        }
+    }
+    return found;
+}
+
 }  // namespace parallax

@@ -38,4 +38,11 @@ glm::vec3 perspective_weights(const ScreenTriangle& t, glm::vec3 screen);
 void rasterize_tile(const std::vector<ScreenTriangle>& triangles, const std::vector<int>& bin,
                     const TileRect& rect, std::vector<int>& visible);
 
+// The nearest triangle of `bin` covering pixel (x, y) behind depth `front_depth` (NDC) of
+// triangle `front` (ties in depth go to later triangles, in bin order, as rasterize_tile breaks
+// them); -1 where there is none.
+int covering_triangle_behind(const std::vector<ScreenTriangle>& triangles,
+                             const std::vector<int>& bin, int x, int y, float front_depth,
+                             int front);
+
 }  // namespace parallax

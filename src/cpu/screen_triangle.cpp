@@ -12,6 +12,7 @@ Varyings mix(const Varyings& a, const Varyings& b, float t) {
     r.uv = glm::mix(a.uv, b.uv, t);
     r.bitangent_sign = glm::mix(a.bitangent_sign, b.bitangent_sign, t);
     r.uv_scale = glm::mix(a.uv_scale, b.uv_scale, t);
+    r.shape = glm::mix(a.shape, b.shape, t);
     return r;
 }
 
@@ -23,6 +24,7 @@ Varyings blend(const Varyings& a, const Varyings& b, const Varyings& c, glm::vec
     r.uv = a.uv * w.x + b.uv * w.y + c.uv * w.z;
     r.bitangent_sign = a.bitangent_sign * w.x + b.bitangent_sign * w.y + c.bitangent_sign * w.z;
     r.uv_scale = a.uv_scale * w.x + b.uv_scale * w.y + c.uv_scale * w.z;
+    r.shape = a.shape * w.x + b.shape * w.y + c.shape * w.z;
     return r;
 }
 

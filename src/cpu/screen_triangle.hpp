@@ -16,6 +16,7 @@ struct Varyings {
     glm::vec2 uv;
     float bitangent_sign = 1.0f;
     float uv_scale = 1.0f;  // world length of one uv unit
+    glm::vec3 shape{0.0f};  // shape operator in the tangent frame, 1/uv units (mesh.hpp)
 };
 
 Varyings mix(const Varyings& a, const Varyings& b, float t);

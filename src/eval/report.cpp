@@ -260,7 +260,7 @@ std::string views_section(const SweepSpec& spec, const std::vector<SweepRow>& ro
                  "is measured against it.</p></div><figcaption><b>truth</b></figcaption>"
                  "</figure>\n",
                  html_escape(first.truth_image), size);
-        for (; i < rows.size() && rows[i].truth_image == first.truth_image; ++i) {
+        for (; i < rows.size() && view_name(rows[i]) == view_name(first); ++i) {
             const SweepRow& r = rows[i];
             const std::string name = html_escape(variant_name(r.technique, r.parameter));
             h << fmt::format(
@@ -276,6 +276,61 @@ std::string views_section(const SweepSpec& spec, const std::vector<SweepRow>& ro
         h << "</div></section>\n";
     }
     return h.str();
+}
+
+// The lecture notes' figure (Wang et al. 2003, figure 1): bump mapping, VDM, VDM with its own
+// self-shadowing, and the truth with shadow rays, side by side for every material and mesh at
+// the elevation nearest 30°. Empty when the sweep has no vdm.
+std::string vdm_figure_section(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+    const auto find = [&](const SweepRow& view, const char* technique, const char* parameter) {
+        const auto it = std::find_if(rows.begin(), rows.end(), [&](const SweepRow& r) {
+            return view_name(r) == view_name(view) && r.technique == technique &&
+                   r.parameter == parameter;
+        });
+        return it == rows.end() ? nullptr : &*it;
+    };
+    float elevation = spec.elevations.front();
+    for (const float e : spec.elevations) {
+        elevation = std::fabs(e - 30.0f) < std::fabs(elevation - 30.0f) ? e : elevation;
+    }
+    std::ostringstream h;
+    const std::string size = fmt::format("width=\"{}\" height=\"{}\"", spec.width, spec.height);
+    for (const SweepRow& r : rows) {
+        if (r.technique != "vdm" || !r.parameter.empty() || r.elevation != elevation) {
+            continue;
+        }
+        const SweepRow* shadowed = find(r, "vdm", "shadows");
+        const SweepRow* bump = find(r, "bump", "");
+        h << "<section class=\"view\"><h3>" << html_escape(view_name(r)) << "</h3>\n"
+          << "<div class=\"anims\">\n";
+        const auto tile = [&](const std::string& image, const std::string& caption) {
+            h << fmt::format(
+                "<figure><img src=\"images/{}\" {} loading=\"lazy\" alt=\"{}\">"
+                "<figcaption>{}</figcaption></figure>\n",
+                html_escape(image), size, html_escape(caption), caption);
+        };
+        if (bump) {
+            tile(bump->image, "bump mapping");
+        }
+        tile(r.image, fmt::format("standard VDM &mdash; coverage mismatch {:.2f} %",
+                                  100.0 * r.metrics.coverage_mismatch));
+        if (shadowed) {
+            tile(shadowed->image,
+                 fmt::format("VDM with self-shadowing &mdash; shadow mismatch {:.2f} %",
+                             100.0 * shadowed->metrics.shadow_mismatch));
+            tile(shadowed->truth_image, "truth with shadow rays");
+        } else {
+            tile(r.truth_image, "truth");
+        }
+        h << "</div></section>\n";
+    }
+    if (h.tellp() == 0) {
+        return "";
+    }
+    return "<h2 id=\"vdm\">Bump mapping, VDM, VDM with self-shadowing</h2>\n<p>As in the "
+           "notes' figure (Wang et al. 2003, figure 1): the silhouette and the self-shadows "
+           "come from the VDM table alone.</p>\n" +
+           h.str();
 }
 
 constexpr const char* kStyle = R"(
@@ -363,15 +418,16 @@ std::string results_csv(const std::vector<SweepRow>& rows) {
     std::string csv =
         "material,mesh,elevation,technique,parameter,compared_pixels,uv_mean,uv_p95,uv_p99,"
         "uv_max,uv_over_1_texel,coverage_mismatch,color_rmse,color_psnr,color_ssim,"
-        "shadow_mismatch,mean_fetches,max_fetches,wall_seconds,image,truth_image,heatmap_image\n";
+        "shadow_mismatch,mean_fetches,max_fetches,backend,wall_seconds,image,truth_image,"
+        "heatmap_image\n";
     for (const SweepRow& r : rows) {
         const FrameMetrics& m = r.metrics;
         csv += fmt::format(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             csv_field(r.material), csv_field(r.mesh), r.elevation, csv_field(r.technique),
             csv_field(r.parameter), m.compared_pixels, m.uv_mean, m.uv_p95, m.uv_p99, m.uv_max,
             m.uv_over_1_texel, m.coverage_mismatch, m.color_rmse, m.color_psnr, m.color_ssim,
-            m.shadow_mismatch, m.mean_fetches, m.max_fetches, m.wall_seconds,
+            m.shadow_mismatch, m.mean_fetches, m.max_fetches, csv_field(r.backend), m.wall_seconds,
             csv_field("report/images/" + r.image), csv_field("report/images/" + r.truth_image),
             csv_field("report/images/" + r.heatmap_image));
     }
@@ -386,6 +442,7 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
                         {"elevation", r.elevation},
                         {"technique", r.technique},
                         {"parameter", r.parameter},
+                        {"backend", r.backend},
                         {"metrics", metrics_json(r.metrics)},
                         {"images",
                          {{"technique", "report/images/" + r.image},
@@ -396,6 +453,7 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
     for (const VariantSummary& v : summarize(result.rows)) {
         summary.push_back({{"technique", v.technique},
                            {"parameter", v.parameter},
+                           {"backend", backend_name(spec.backend)},
                            {"views", v.views},
                            {"uv_mean", v.uv_mean},
                            {"uv_p95", v.uv_p95},
@@ -416,6 +474,7 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
     return {{"generator", kCompareGenerator},
             {"version", PARALLAX_VERSION},
             {"spec", sweep_to_json(spec)},
+            {"renderer", result.renderer},
             {"showcase", result.showcase},
             {"truth_build_seconds", result.truth_build_seconds},
             {"total_seconds", result.total_seconds},
@@ -449,12 +508,20 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
       << "<nav><a href=\"#summary\">summary</a><a href=\"#frontier\">cost and quality</a>"
       << "<a href=\"#animations\">animations</a><a href=\"#views\">every view</a></nav>\n"
       << "<h2 id=\"summary\">Summary, best first</h2>\n<p>Each number is the mean over the "
-      << "views of the per-frame value (uv error over the pixels both frames cover).</p>\n"
+      << "views of the per-frame value (uv error over the pixels both frames cover). "
+      << fmt::format(
+             "Technique frames rendered by <b>{}</b>{}; the truth is ray traced on the "
+             "CPU.</p>\n",
+             html_escape(result.renderer),
+             spec.backend == SweepBackend::gpu
+                 ? " (ms per frame: the draw, uploads and the read-back)"
+                 : "")
       << summary_table(summary) << "<h2 id=\"frontier\">Cost and quality</h2>\n"
       << "<p>Mean uv error against mean technique fetches per pixel. Filled markers, joined by "
       << "the line, are the Pareto frontier: no other variant is both cheaper and more "
       << "accurate. A hollow marker is beaten on both counts by some variant on the line.</p>\n"
-      << frontier_svg(summary) << "<h2 id=\"animations\">Orbit animations</h2>\n"
+      << frontier_svg(summary) << vdm_figure_section(spec, result.rows)
+      << "<h2 id=\"animations\">Orbit animations</h2>\n"
       << animations_section(spec, result) << "<h2 id=\"views\">Every view</h2>\n"
       << "<p>Per view: the truth (outlined), then each technique's frame beside its uv-error "
       << "heat map on this fixed scale:</p>\n"

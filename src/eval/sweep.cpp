@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include <fmt/format.h>
 
+#include "bake/vdm_source.hpp"
 #include "core/animation.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
@@ -16,6 +18,7 @@
 #include "cpu/cpu_renderer.hpp"
 #include "cpu/frame_io.hpp"
 #include "eval/heatmap.hpp"
+#include "gpu/gpu_renderer.hpp"
 #include "truth/truth_renderer.hpp"
 
 namespace parallax {
@@ -29,6 +32,23 @@ constexpr float kShowcaseElevation = 30.0f;
 constexpr float kOrbitSwingDegrees = 30.0f;
 constexpr int kAnimationFrameMs = 80;
 constexpr int kMaxAnimationFrames = 1000;
+
+// Draws the technique frames on the sweep's backend: one GpuRenderer for the whole sweep, so
+// the programs are compiled once and the mesh and texture are uploaded once per surface.
+class TechniqueRenderer {
+  public:
+    explicit TechniqueRenderer(SweepBackend backend) {
+        if (backend == SweepBackend::gpu) {
+            gpu_ = std::make_unique<GpuRenderer>();
+        }
+    }
+
+    Frame render(const Scene& scene) { return gpu_ ? gpu_->render(scene) : render_cpu(scene); }
+    std::string describe() const { return gpu_ ? "gpu (" + gpu_->renderer() + ")" : "cpu"; }
+
+  private:
+    std::unique_ptr<GpuRenderer> gpu_;
+};
 
 std::vector<Technique> shared_techniques() {
     std::vector<Technique> techniques;
@@ -109,6 +129,7 @@ SceneDescription view_description(const SweepSpec& spec, const std::string& mate
 
 void set_variant(SceneDescription& d, const SweepVariant& v) {
     d.technique = v.technique;
+    d.shadows = v.shadows;
     if (v.layers > 0) {
         d.min_layers = d.max_layers = v.layers;
     }
@@ -209,7 +230,7 @@ void render_orbit(Scene& scene, const SweepSpec& spec, const std::filesystem::pa
 }
 
 void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& spec,
-                       const std::vector<SweepVariant>& variants,
+                       const std::vector<SweepVariant>& variants, TechniqueRenderer& renderer,
                        const std::filesystem::path& anim_dir, ProgressLine& progress,
                        SweepResult& result) {
     scene.description.width = spec.animation_width;
@@ -223,12 +244,16 @@ void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& s
         const std::string file = variant_stem(v) + ".webp";
         const std::string name = technique_info(v.technique).name;
         render_orbit(scene, spec, anim_dir / file, variant_name(name, v.parameter), progress,
-                     [](const Scene& s) { return render_cpu(s); });
+                     [&](const Scene& s) { return renderer.render(s); });
         result.animations.push_back({name, v.parameter, file});
     }
 }
 
 }  // namespace
+
+const char* backend_name(SweepBackend backend) {
+    return backend == SweepBackend::gpu ? "gpu" : "cpu";
+}
 
 SweepSpec quick_sweep() {
     SweepSpec s;
@@ -242,6 +267,11 @@ SweepSpec quick_sweep() {
     s.height = 180;
     s.material_size = 128;
     s.animation_frames = 24;
+    // A table that bakes in seconds (the default takes ~40 s per material on 2 cores).
+    s.vdm_layout.size = 64;
+    s.vdm_layout.azimuth_count = 16;
+    s.vdm_layout.curvature_count = 8;
+    s.vdm_compress.rank = 16;
     return s;
 }
 
@@ -326,7 +356,17 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
             {"depth_scale", s.depth_scale},
             {"material_size", s.material_size},
             {"animation_frames", s.animation_frames},
-            {"animation_size", {s.animation_width, s.animation_height}}};
+            {"animation_size", {s.animation_width, s.animation_height}},
+            {"backend", backend_name(s.backend)},
+            {"vdm_table",
+             {{"size", s.vdm_layout.size},
+              {"polar_count", s.vdm_layout.polar_count},
+              {"azimuth_count", s.vdm_layout.azimuth_count},
+              {"curvature_count", s.vdm_layout.curvature_count},
+              {"max_polar_degrees", s.vdm_layout.max_polar * 180.0 / std::numbers::pi},
+              {"max_curvature", s.vdm_layout.max_curvature},
+              {"rank", s.vdm_compress.rank},
+              {"silhouette_rank", s.vdm_compress.silhouette_rank}}}};
 }
 
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
@@ -342,6 +382,9 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
             }
         } else {
             variants.push_back({t, 0, 0, ""});
+            if (t == Technique::vdm) {
+                variants.push_back({t, 0, 0, "shadows", true});
+            }
         }
     }
     return variants;
@@ -355,6 +398,7 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                       std::FILE* progress_out) {
     validate(spec);
     const Clock::time_point start = Clock::now();
+    TechniqueRenderer renderer(spec.backend);
     const std::filesystem::path image_dir = report_dir / "images";
     const std::filesystem::path anim_dir = report_dir / "anim";
     std::filesystem::create_directories(image_dir);
@@ -367,12 +411,29 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
     ProgressLine progress(progress_out, views * int(variants.size() + 1) + animation_steps);
 
     SweepResult result;
+    result.renderer = renderer.describe();
     result.showcase = spec.materials[0] + "/" + spec.meshes[0] + " " + degrees(kShowcaseElevation);
+    const bool any_vdm = std::find(spec.techniques.begin(), spec.techniques.end(),
+                                   Technique::vdm) != spec.techniques.end();
+    const bool any_shadows = std::any_of(variants.begin(), variants.end(),
+                                         [](const SweepVariant& v) { return v.shadows; });
     for (const std::string& material : spec.materials) {
+        std::shared_ptr<const VdmTextures> vdm_table;
+        if (any_vdm) {
+            progress.note("VDM table of " + material + " (baked once, then from the cache)");
+            VdmSourceOptions options;
+            options.bake.layout = spec.vdm_layout;
+            options.compress = spec.vdm_compress;
+            options.log = nullptr;  // the sweep's own progress line is showing
+            vdm_table = vdm_for_scene(
+                build_scene(view_description(spec, material, spec.meshes[0], spec.elevations[0])),
+                options);
+        }
         for (const std::string& mesh : spec.meshes) {
             const std::string surface = material + "/" + mesh;
             progress.note("building truth " + surface);
             Scene scene = build_scene(view_description(spec, material, mesh, spec.elevations[0]));
+            scene.vdm = vdm_table;
             const Clock::time_point build_start = Clock::now();
             const TruthScene truth(scene);
             result.truth_build_seconds += seconds_since(build_start);
@@ -386,21 +447,31 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                 const Frame truth_frame = render_truth(scene, truth);
                 const std::string truth_image = stem + "_truth.png";
                 save_png(image_dir / truth_image, color_for_display(truth_frame));
+                Frame shadowed_truth;  // shadow rays in the colour, for the "shadows" variants
+                const std::string shadowed_truth_image = stem + "_truth_shadows.png";
+                if (any_shadows) {
+                    scene.description.shadows = true;
+                    shadowed_truth = render_truth(scene, truth);
+                    scene.description.shadows = false;
+                    save_png(image_dir / shadowed_truth_image, color_for_display(shadowed_truth));
+                }
 
                 for (const SweepVariant& v : variants) {
                     const std::string name = technique_info(v.technique).name;
                     progress.step(variant_name(name, v.parameter) + " " + view);
                     set_variant(scene.description, v);
-                    const Frame frame = render_cpu(scene);
+                    const Frame frame = renderer.render(scene);
                     PixelErrors errors;
                     SweepRow row{material,
                                  mesh,
                                  elevation,
                                  name,
                                  v.parameter,
-                                 compare_frames(frame, truth_frame, texels, &errors),
+                                 backend_name(spec.backend),
+                                 compare_frames(frame, v.shadows ? shadowed_truth : truth_frame,
+                                                texels, &errors),
                                  stem + "_" + variant_stem(v) + ".png",
-                                 truth_image,
+                                 v.shadows ? shadowed_truth_image : truth_image,
                                  stem + "_" + variant_stem(v) + "_heat.png"};
                     save_png(image_dir / row.image, color_for_display(frame));
                     save_png(image_dir / row.heatmap_image, uv_error_heatmap(errors));
@@ -408,7 +479,8 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                 }
             }
             if (spec.animation_frames > 0 && result.animations.empty()) {
-                render_animations(scene, truth, spec, variants, anim_dir, progress, result);
+                render_animations(scene, truth, spec, variants, renderer, anim_dir, progress,
+                                  result);
             }
         }
     }

@@ -1,8 +1,8 @@
 // The evaluation sweep of `parallax compare` (issue 3): every chosen technique, at every value of
-// its parameter, on every material, mesh and camera elevation, measured against the ray-traced
-// truth of the same view. The runner writes each frame's PNG and uv-error heat map as it goes
-// and returns one row of metrics per technique frame; src/eval/report.hpp turns the rows into
-// results.csv, results.json and an HTML report.
+// its parameter, on every material, mesh and camera elevation, drawn on the CPU or the GPU and
+// measured against the ray-traced truth of the same view. The runner writes each frame's PNG and
+// uv-error heat map as it goes and returns one row of metrics per technique frame;
+// src/eval/report.hpp turns the rows into results.csv, results.json and an HTML report.
 #pragma once
 
 #include <cstdio>
@@ -12,10 +12,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bake/vdm_compress.hpp"
+#include "bake/vdm_table.hpp"
 #include "core/techniques.hpp"
 #include "eval/metrics.hpp"
 
 namespace parallax {
+
+// Where the technique frames are rendered. The truth is always ray traced on the CPU.
+enum class SweepBackend {
+    cpu,  // the CPU reference renderer (src/cpu/)
+    gpu,  // OpenGL 4.5 through EGL (src/gpu/): the GPU's driver, or Mesa llvmpipe without one
+};
+// "cpu" or "gpu", as the --backend flag spells it.
+const char* backend_name(SweepBackend backend);
 
 struct SweepSpec {
     std::vector<Technique> techniques;   // shared-shader techniques only: truth is the reference
@@ -33,6 +43,11 @@ struct SweepSpec {
     int animation_frames = 0;   // orbit animation length; 0: none
     int animation_width = 240;
     int animation_height = 135;
+    SweepBackend backend = SweepBackend::cpu;  // technique frames and their animations
+    // vdm's table, one per material, from the cache (baked on the first run): this layout with
+    // the sweep's depth scale, and this compression.
+    VdmLayout vdm_layout;
+    VdmCompressOptions vdm_compress;
 };
 
 // Small enough for CI and the README's main job (docs/compare.md has its measured time).
@@ -46,13 +61,15 @@ SweepSpec full_sweep();
 void validate(const SweepSpec& spec);
 nlohmann::json sweep_to_json(const SweepSpec& spec);
 
-// One technique at one value of its parameter; `parameter` is "layers=32", "iterations=4" or
-// "" for techniques without one.
+// One technique at one value of its parameter; `parameter` is "layers=32", "iterations=4",
+// "shadows" (vdm with its own self-shadowing, measured against truth with shadow rays) or ""
+// for techniques without one.
 struct SweepVariant {
     Technique technique;
     int layers = 0;
     int iterations = 0;
     std::string parameter;
+    bool shadows = false;
 };
 // Every variant of the sweep in a stable order: techniques as given, parameter values as given.
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec);
@@ -67,9 +84,10 @@ struct SweepRow {
     float elevation = 0.0f;
     std::string technique;  // registry name
     std::string parameter;  // as SweepVariant::parameter
-    FrameMetrics metrics;
+    std::string backend;    // backend_name() of the renderer that drew the frame
+    FrameMetrics metrics;   // wall_seconds: GPU frames include the read-back
     std::string image;
-    std::string truth_image;
+    std::string truth_image;  // with shadows for a "shadows" variant
     std::string heatmap_image;
 };
 
@@ -84,14 +102,17 @@ struct SweepResult {
     std::vector<SweepRow> rows;              // in sweep order: material, mesh, elevation, variant
     std::vector<SweepAnimation> animations;  // truth first; empty when animation_frames is 0
     std::string showcase;                    // "bricks/plane 30°": the animated scene
+    std::string renderer;                    // "cpu", or "gpu (<GL_RENDERER>, <GL_VERSION>)"
     double truth_build_seconds = 0.0;        // all TruthScene builds together
     double total_seconds = 0.0;
 };
 
 // Runs the sweep, writing images into report_dir/images/ and animations into report_dir/anim/
 // (both created). One TruthScene per material and mesh serves all its views and the animation;
-// one truth frame per view serves every variant. Progress goes to `progress` as one
-// self-overwriting line (nullptr: silent), cleared at the end and on failure.
+// one truth frame per view serves every variant (and one with shadow rays the "shadows" ones). With
+// the GPU backend one GpuRenderer, opened before any work (so a machine without OpenGL 4.5 fails at
+// once), draws every technique frame and animation frame; the truth stays on the CPU. Progress goes
+// to `progress` as one self-overwriting line (nullptr: silent), cleared at the end and on failure.
 SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report_dir,
                       std::FILE* progress);
 

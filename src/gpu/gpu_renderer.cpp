@@ -6,6 +6,7 @@
 
 #include <epoxy/gl.h>
 
+#include "bake/vdm_textures.hpp"
 #include "core/error.hpp"
 #include "core/shader_sources.hpp"
 #include "cpu/cpu_renderer.hpp"
@@ -19,7 +20,7 @@ constexpr int kTargets = 3;  // colour, aov0 (u, v, depth, mask), aov1 (fetches,
 
 // The coarse mesh on the GPU, and what it was made from.
 struct MeshObjects {
-    GLuint vao = 0, vertices = 0, indices = 0;
+    GLuint vao = 0, vertices = 0, shapes = 0, indices = 0;
     GLsizei index_count = 0;
     std::string key;
 
@@ -28,6 +29,7 @@ struct MeshObjects {
     MeshObjects& operator=(const MeshObjects&) = delete;
     ~MeshObjects() {
         glDeleteBuffers(1, &indices);
+        glDeleteBuffers(1, &shapes);
         glDeleteBuffers(1, &vertices);
         glDeleteVertexArrays(1, &vao);
     }
@@ -43,6 +45,40 @@ struct TextureObject {
     TextureObject& operator=(const TextureObject&) = delete;
     ~TextureObject() { glDeleteTextures(1, &texture); }
 };
+
+// A VDM table's three array textures on the GPU (src/bake/vdm_textures.hpp), and which table.
+struct VdmObjects {
+    GLuint textures[3] = {};  // weights, functions, silhouette: texture units 1, 2, 3
+    // Held, so no other table can take its address while these are on the GPU.
+    std::shared_ptr<const VdmTextures> table;
+
+    VdmObjects() = default;
+    VdmObjects(const VdmObjects&) = delete;
+    VdmObjects& operator=(const VdmObjects&) = delete;
+    ~VdmObjects() { glDeleteTextures(3, textures); }
+};
+
+std::unique_ptr<VdmObjects> upload_vdm(const std::shared_ptr<const VdmTextures>& shared) {
+    const VdmTextures& table = *shared;
+    auto o = std::make_unique<VdmObjects>();
+    o->table = shared;
+    glGenTextures(3, o->textures);
+    const Texture2DArray* arrays[3] = {&table.weights, &table.functions, &table.silhouette};
+    for (int i = 0; i < 3; ++i) {
+        const Texture2DArray& a = *arrays[i];
+        glBindTexture(GL_TEXTURE_2D_ARRAY, o->textures[i]);
+        glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, a.width, a.height, a.layers);
+        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, a.width, a.height, a.layers, GL_RGBA,
+                        GL_FLOAT, a.texels.data());
+        const auto wrap = [](Wrap w) { return w == Wrap::repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE; };
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, wrap(a.wrap_s));
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, wrap(a.wrap_t));
+        const GLint filter = a.filter == Filter::linear ? GL_LINEAR : GL_NEAREST;
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
+    }
+    return o;
+}
 
 // The framebuffer with the three render targets and a depth buffer.
 struct FramebufferObjects {
@@ -95,6 +131,18 @@ std::unique_ptr<MeshObjects> upload_mesh(const Mesh& mesh) {
     attribute(3, 1, offsetof(Vertex, bitangent_sign));
     attribute(4, 2, offsetof(Vertex, uv));
     attribute(5, 1, offsetof(Vertex, uv_scale));
+    // The shape operator (vdm's curvature) is derived per vertex here, as the CPU's vertex
+    // stage derives it, into a buffer of its own.
+    std::vector<glm::vec3> shapes(mesh.vertices.size());
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+        shapes[i] = tangent_shape_operator(mesh.vertices[i]);
+    }
+    glGenBuffers(1, &o->shapes);
+    glBindBuffer(GL_ARRAY_BUFFER, o->shapes);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shapes.size() * sizeof(glm::vec3)), shapes.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(6);
+    glVertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     glGenBuffers(1, &o->indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, o->indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.triangles.size() * sizeof(glm::uvec3)),
@@ -168,13 +216,14 @@ void set_uniforms(GLuint program, const Scene& scene) {
     const glm::mat3 linear(scene.mesh.model);
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
     // As transform_mesh in src/cpu/coarse_surface.cpp.
-    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) /
-                            std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
+    const float uv_tiling = std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
+    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) / uv_tiling;
     glUniformMatrix4fv(at("u_model"), 1, GL_FALSE, &scene.mesh.model[0][0]);
     glUniformMatrix3fv(at("u_normal_matrix"), 1, GL_FALSE, &normal_matrix[0][0]);
     glUniformMatrix4fv(at("u_view_projection"), 1, GL_FALSE, &view_projection[0][0]);
     glUniformMatrix3fv(at("u_uv_transform"), 1, GL_FALSE, &scene.uv_transform[0][0]);
     glUniform1f(at("u_uv_factor"), uv_factor);
+    glUniform1f(at("u_uv_tiling"), uv_tiling);
     const glm::vec3 eye = d.camera.eye();
     glUniform3fv(at("u_eye"), 1, &eye[0]);
 
@@ -192,6 +241,19 @@ void set_uniforms(GLuint program, const Scene& scene) {
     glUniform1f(at("u_shading.depth_scale"), s.depth_scale);
     glUniform1i(at("u_shading.bump"), s.bump ? 1 : 0);
     glUniform1f(at("u_shading.light_visibility"), s.light_visibility);
+
+    if (d.technique == Technique::vdm) {
+        const shader::VdmParams& q = scene.vdm->params;
+        glUniform1i(at("u_vdm.polar_count"), q.polar_count);
+        glUniform1i(at("u_vdm.azimuth_count"), q.azimuth_count);
+        glUniform1i(at("u_vdm.curvature_count"), q.curvature_count);
+        glUniform1i(at("u_vdm.groups"), q.groups);
+        glUniform1i(at("u_vdm.silhouette_groups"), q.silhouette_groups);
+        glUniform1f(at("u_vdm.max_polar"), q.max_polar);
+        glUniform1f(at("u_vdm.max_curvature"), q.max_curvature);
+        glUniform1f(at("u_vdm.shadow_bias"), q.shadow_bias);
+        glUniform1i(at("u_vdm_shadows"), d.shadows ? 1 : 0);
+    }
 
     const shader::LightParams light = light_params(d.light);
     glUniform1i(at("u_light.kind"), light.kind);
@@ -219,6 +281,7 @@ struct GpuRenderer::GlObjects {
     std::unique_ptr<MeshObjects> mesh;
     std::unique_ptr<TextureObject> texture;
     std::unique_ptr<FramebufferObjects> framebuffer;
+    std::unique_ptr<VdmObjects> vdm;
     GLuint query = 0;
     Targets targets;
 
@@ -254,9 +317,13 @@ GpuRenderer::GpuRenderer(UseCurrentContext) {
 
 GpuRenderer::~GpuRenderer() {
     objects_.reset();
-    for (const auto& [technique, program] : programs_) {
+    for (const auto& [key, program] : programs_) {
         glDeleteProgram(program);
     }
+}
+
+void GpuRenderer::set_technique_source(const TechniqueSource& source) {
+    source_ = source;
 }
 
 const std::string& GpuRenderer::renderer() const {
@@ -268,20 +335,29 @@ const GpuRenderer::Targets& GpuRenderer::targets() const {
 }
 
 unsigned GpuRenderer::program_for(Technique technique) {
-    const auto found = programs_.find(technique);
-    if (found != programs_.end()) {
-        return found->second;
-    }
     const TechniqueInfo& info = technique_info(technique);
     if (!info.shared_shader) {
         throw Error(std::string("technique '") + info.name +
                     "' has no GPU shader (truth is ray traced on the CPU)");
     }
+    const bool replaced = !source_.function.empty();
+    const std::string function = replaced ? source_.function : info.glsl_function;
+    const std::string defines = replaced ? source_.defines : "";
+    const std::string key = replaced ? source_.file + ":" + function + "\n" + defines : function;
+    const auto found = programs_.find(key);
+    if (found != programs_.end()) {
+        return found->second;
+    }
+    std::vector<std::string> glue = {"glsl/render.frag"};
+    if (replaced) {
+        glue.insert(glue.begin(), source_.file);
+    }
     const unsigned program = compile_program(
         assemble_glsl("", {"glsl/render.vert"}),
-        assemble_glsl(std::string("#define TECHNIQUE_FUNCTION ") + info.glsl_function + "\n",
-                      {"glsl/render.frag"}));
-    programs_[technique] = program;
+        assemble_glsl(defines + (replaced ? "#define TECHNIQUE_FUNCTION " + function + "\n"
+                                          : technique_defines(technique)),
+                      glue));
+    programs_[key] = program;
     return program;
 }
 
@@ -299,6 +375,16 @@ double GpuRenderer::draw(const Scene& scene) {
         o.texture.reset();
         o.texture = upload_texture(scene.texture);
         o.texture->key = key;
+    }
+    if (d.technique == Technique::vdm) {
+        if (!scene.vdm) {
+            throw Error("technique 'vdm' needs its table: the scene has none");
+        }
+        // The table object identifies its content: a scene shares one until it gets another.
+        if (!o.vdm || o.vdm->table != scene.vdm) {
+            o.vdm.reset();
+            o.vdm = upload_vdm(scene.vdm);
+        }
     }
     if (!o.framebuffer || o.framebuffer->width != d.width || o.framebuffer->height != d.height) {
         o.framebuffer.reset();
@@ -327,6 +413,13 @@ double GpuRenderer::draw(const Scene& scene) {
     glBindVertexArray(o.mesh->vao);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, o.texture->texture);
+    if (d.technique == Technique::vdm) {
+        for (int i = 0; i < 3; ++i) {
+            glActiveTexture(GL_TEXTURE1 + i);
+            glBindTexture(GL_TEXTURE_2D_ARRAY, o.vdm->textures[i]);
+        }
+        glActiveTexture(GL_TEXTURE0);
+    }
     glBeginQuery(GL_TIME_ELAPSED, o.query);
     glDrawElements(GL_TRIANGLES, o.mesh->index_count, GL_UNSIGNED_INT, nullptr);
     glEndQuery(GL_TIME_ELAPSED);

@@ -42,6 +42,22 @@ class GpuRenderer {
     GpuRenderer(const GpuRenderer&) = delete;
     GpuRenderer& operator=(const GpuRenderer&) = delete;
 
+    // Another implementation of a technique's trace, for timing and checking ours against it
+    // (parallax bench --reference-pom): a GLSL-only file under shaders/ (e.g.
+    // "glsl/reference_pom.glsl"), assembled after the shared code and before render.frag, and
+    // the function in it, with the techniques' signature, that render.frag calls instead of the
+    // scene technique's own. The scene's technique still sets the parameters. Empty: the shared
+    // technique functions.
+    struct TechniqueSource {
+        std::string file;
+        std::string function;
+        std::string defines;  // "#define ..." lines ahead of all the code (a test's probes)
+    };
+    // Later draws use `source`, whatever the scene's technique. Programs stay compiled, one per
+    // file, function and defines, so a caller can alternate cheaply. A file that is not embedded or
+    // does not compile fails at the next draw.
+    void set_technique_source(const TechniqueSource& source);
+
     // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile)
     // Mesa 22.3.6".
     const std::string& renderer() const;
@@ -68,7 +84,8 @@ class GpuRenderer {
 
     std::unique_ptr<HeadlessGlContext> context_;  // none with UseCurrentContext
     std::string renderer_;
-    std::map<Technique, unsigned> programs_;
+    TechniqueSource source_;
+    std::map<std::string, unsigned> programs_;  // by source (file, function, defines)
     std::unique_ptr<GlObjects> objects_;
 };
 

@@ -119,13 +119,32 @@ TEST(GlslValidation, EveryTechniqueCompilesAsGlsl450AndToSpirv) {
     const testing::TempDir dir;
     const AssembledGlsl shared = assemble_glsl();
     ASSERT_EQ(shared.source.rfind("#version 450 core\n", 0), 0u) << "the version must come first";
-    for (const TechniqueInfo& info : shader_techniques()) {
+    for (const TechniqueInfo& info : material_only_techniques()) {
         const std::string source = shared.source + fragment_main(info);
         for (bool spirv : {false, true}) {
             const ProcessResult r = validate(dir, info.name, source, spirv);
             EXPECT_EQ(r.exit_code, 0) << info.name << (spirv ? " (-G)" : "") << ":\n"
                                       << shared.name_files_in_log(r.output);
         }
+    }
+}
+
+TEST(GlslValidation, TheGpuGlueCompilesForEveryTechnique) {
+    // What the GPU renderer compiles (src/gpu/gpu_renderer.cpp): the vertex glue, and the
+    // fragment glue with each technique's defines, vdm's own branch included. Plain GLSL only:
+    // the glue's loose uniforms are GL GLSL, which the driver compiles from text.
+    const testing::TempDir dir;
+    const AssembledGlsl vertex = assemble_glsl("", {"glsl/render.vert"});
+    write_file(dir / "render.vert", vertex.source);
+    const ProcessResult v =
+        run_command(std::string(GLSLANG_VALIDATOR) + " -S vert " + (dir / "render.vert").string());
+    EXPECT_EQ(v.exit_code, 0) << vertex.name_files_in_log(v.output);
+    for (const TechniqueInfo& info : shader_techniques()) {
+        const AssembledGlsl fragment =
+            assemble_glsl(technique_defines(info.id), {"glsl/render.frag"});
+        const ProcessResult r =
+            validate(dir, std::string("glue-") + info.name, fragment.source, false);
+        EXPECT_EQ(r.exit_code, 0) << info.name << ":\n" << fragment.name_files_in_log(r.output);
     }
 }
 

@@ -22,6 +22,7 @@
 #include "cpu/frame_io.hpp"
 #include "gpu/gl_program.hpp"
 #include "gpu/gpu_renderer.hpp"
+#include "support/small_vdm.hpp"
 
 namespace parallax {
 namespace {
@@ -66,6 +67,7 @@ Parity parity(const Frame& cpu, const Frame& gpu_frame, glm::vec2 texels) {
 
 TEST(GpuParity, EveryTechniqueOnEveryMesh) {
     std::printf("GPU: %s\n", gpu().renderer().c_str());
+    std::int64_t shadowed_pixels = 0;  // vdm --shadows, all meshes
     for (const std::string& mesh : mesh_names()) {
         SceneDescription d;
         d.mesh = mesh;
@@ -74,20 +76,46 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
         d.height = 90;
         d.camera.pitch_deg = 25.0f;
         Scene scene = build_scene(d);
+        // vdm with a small table (64² texels, 2 groups of components): parity, not accuracy,
+        // is tested.
+        scene.vdm = testing::small_vdm(scene.texture, scene.material.hash, d.depth_scale, 8, 64);
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        std::vector<std::pair<Technique, bool>> runs;  // technique, shadows
         for (const TechniqueInfo& t : shader_techniques()) {
-            scene.description.technique = t.id;
+            runs.emplace_back(t.id, false);
+        }
+        runs.emplace_back(Technique::vdm, true);  // VDM's own shadow test as well
+        for (const auto& [technique, shadows] : runs) {
+            scene.description.technique = technique;
+            scene.description.shadows = shadows;
+            // A low light for the shadow run, so that every mesh has shadows to compare.
+            scene.description.light.vector =
+                shadows ? glm::normalize(glm::vec3(-0.5f, 0.12f, 0.6f)) : d.light.vector;
             const Frame cpu = render_cpu(scene);
             const Frame g = gpu().render(scene);
             const Parity p = parity(cpu, g, texels);
-            const std::string where = mesh + "/" + t.name;
+            const std::string where =
+                mesh + "/" + technique_info(technique).name + (shadows ? " --shadows" : "");
             std::printf("%-24s coverage mismatch %.4f  uv within 0.05 texel %.4f  PSNR %.1f dB\n",
                         where.c_str(), p.coverage_mismatch, p.uv_within, p.psnr);
+            if (shadows) {
+                // The shadow test really runs on both sides, and they agree.
+                const auto count = [](const Frame& f) {
+                    return std::count_if(f.shadow.begin(), f.shadow.end(),
+                                         [](float x) { return x > 0.5f; });
+                };
+                std::printf("%-24s shadowed pixels: cpu %ld, gpu %ld\n", where.c_str(),
+                            long(count(cpu)), long(count(g)));
+                shadowed_pixels += count(cpu);
+                EXPECT_NEAR(double(count(g)), double(count(cpu)), 0.005 * double(count(cpu)) + 2)
+                    << where;
+            }
             EXPECT_LE(p.coverage_mismatch, 0.005) << where;
             EXPECT_GE(p.uv_within, 0.99) << where;
             EXPECT_GE(p.psnr, 40.0) << where;
         }
     }
+    EXPECT_GT(shadowed_pixels, 100) << "the shadow runs must have shadows to compare";
 }
 
 TEST(GpuProgram, CompileErrorsNameTheFileAndLine) {

@@ -63,7 +63,9 @@ TEST_P(Golden, DefaultSceneMatches) {
 
 std::vector<Technique> every_technique() {
     std::vector<Technique> all;
-    for (const TechniqueInfo& t : shader_techniques())
+    // vdm's golden would pin a bake as well as the renderer; its own tests compare it with
+    // truth instead (tests/render/vdm_render_test.cpp).
+    for (const TechniqueInfo& t : material_only_techniques())
         all.push_back(t.id);
     return all;
 }

@@ -9,6 +9,7 @@
 #include "core/procedural_materials.hpp"
 #include "core/scene.hpp"
 #include "cpu/cpu_renderer.hpp"
+#include "support/small_vdm.hpp"
 
 namespace parallax {
 namespace {
@@ -35,6 +36,9 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
             d.max_layers = shader::MAX_LAYERS;
             d.iterations = shader::MAX_SLOPE_ITERATIONS;
             Scene scene = build_scene(d);
+            // vdm's table is for depth 0.05 at every depth here: wrong pictures at the other
+            // depths, but what this test checks (finite, bounded) must hold for any table.
+            testing::attach_small_vdm(scene);
             for (const TechniqueInfo& t : shader_techniques()) {
                 for (const float pitch : {90.0f, 30.0f, 5.0f, 0.5f, -0.5f}) {
                     for (const float depth : {0.0f, 0.05f, 2.0f}) {
@@ -56,7 +60,8 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
             }
         }
     }
-    EXPECT_EQ(frames, 3 * 5 * 7 * 5 * 3);
+    // materials x meshes x techniques x pitches x depths.
+    EXPECT_EQ(frames, 3 * 5 * int(shader_techniques().size()) * 5 * 3);
 }
 
 }  // namespace

@@ -117,8 +117,9 @@ int fetch_bound(Technique t, const TechniqueParams& p) {
             const int lo = std::clamp(p.min_layers, 1, MAX_LAYERS);
             return 1 + std::clamp(p.max_layers, lo, MAX_LAYERS);
         }
-        case Technique::truth:
-            break;  // not shared code: never traced here
+        case Technique::vdm:    // reads a table: tests/techniques/vdm_test.cpp
+        case Technique::truth:  // not shared code
+            break;              // never traced here
     }
     return 0;
 }
@@ -196,8 +197,9 @@ TEST(Robustness, EveryTechniqueStaysFiniteBoundedAndInsideTheShell) {
 
     Failures not_finite, outside_shell, out_of_range, too_many_fetches;
     long calls = 0;
+    // vdm reads a baked table: tests/techniques/vdm_test.cpp stresses it the same way.
     std::vector<int> most_fetches(shader_techniques().size(), 0);
-    for (const TechniqueInfo& info : shader_techniques()) {
+    for (const TechniqueInfo& info : material_only_techniques()) {
         const Technique t = info.id;
         for (const TechniqueParams& p : requests(t)) {
             for (const Field& field : all_fields) {
@@ -253,7 +255,7 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                            view_from_angles(0.5, 120.0)};
     Failures not_finite;
     Failures negative;
-    for (const TechniqueInfo& info : shader_techniques()) {
+    for (const TechniqueInfo& info : material_only_techniques()) {
         for (const Field& field : all_fields) {
             for (vec3 v : views()) {
                 for (float s : {0.0f, 1e-6f, 0.05f, 10.0f}) {

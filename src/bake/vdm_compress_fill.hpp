@@ -1,0 +1,33 @@
+// The VDM table as the matrix the SVD factorizes (vdm_compress.hpp): kVdmNoHit entries filled.
+#pragma once
+
+#include "bake/vdm_compress_svd.hpp"
+#include "bake/vdm_table.hpp"
+
+namespace parallax {
+
+// texel_count x column_count, row = texel. Every kVdmNoHit entry of a (texel, φ, c) polar run
+// takes the t of the last polar sample before it that hits (constant continuation in θ); entries
+// before the first hit (θ = 0 should always hit, but a table need not promise it) take the first
+// hit's t, and a run with no hit at all takes 0 (the top surface).
+//
+// Why fill at all, and why so: the renderer never uses the value of a no-hit sample (the max-polar
+// map decides hit / no hit, and a miss discards the pixel), so the entry is free, and the only
+// thing that matters is what it costs the factorization. Left at -1 it would be a jump of about
+// 1 + t between neighbouring texels and angles wherever the silhouette runs, and a truncated SVD
+// spends its components on such jumps and rings around them everywhere else. The constant
+// continuation is the smoothest choice that needs no neighbour search: along θ it is flat, and
+// between the last hit and θ_max the renderer interpolates towards the same value, so the fill
+// also gives the renderer the right t up to the silhouette.
+vdm_svd::RowMatrixXf vdm_fill_no_hits(const VdmRawTable& table);
+
+// Rows [first, first + count) of the same, written to `out` (count x column_count).
+void vdm_fill_no_hits(const VdmRawTable& table, int first, int count, float* out);
+
+// The filled table as the SVD reads it, computed block by block and never stored whole; each
+// column multiplied by column_weights when given (column_count entries; both must outlive the
+// result).
+vdm_svd::RowBlocks vdm_filled_rows(const VdmRawTable& table,
+                                   const Eigen::RowVectorXf* column_weights = nullptr);
+
+}  // namespace parallax
