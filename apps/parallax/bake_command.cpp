@@ -27,7 +27,7 @@ struct BakeVdmFlags {
     int silhouette_steps = 6;
     int rank = 32;
     int silhouette_rank = 8;
-    std::string quantization = "float16";
+    std::string quantization = "unorm8";
     std::string out;
     bool force = false;
 };
@@ -146,6 +146,12 @@ Action add_bake_command(CLI::App& app) {
 
         const std::filesystem::path out =
             flags->out.empty() ? std::filesystem::path() : std::filesystem::path(flags->out);
+        // The cache is keyed by the layout and the compression; it holds default-density bakes.
+        if (out.empty() && (flags->density != 1 || flags->silhouette_steps != 6)) {
+            throw Error(
+                "--density and --silhouette-steps other than 1 and 6 need --out: the "
+                "cache that render reads holds bakes at the defaults");
+        }
         if (!out.empty()) {
             check_output_path(flags->out, ".vdm", "--out", {flags->material, flags->height_map});
             if (std::filesystem::exists(out) && !flags->force) {

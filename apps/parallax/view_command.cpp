@@ -47,6 +47,11 @@ void check_shader_technique(Technique technique) {
         throw Error(std::string("--technique: the viewer draws shader techniques on the GPU; '") +
                     info.name + "' is ray traced on the CPU (use parallax render)");
     }
+    if (info.baked) {
+        throw Error(std::string("--technique: the viewer does not draw '") + info.name +
+                    "' yet (its table is baked offline; use parallax render --technique " +
+                    info.name + ")");
+    }
 }
 
 void save(const std::filesystem::path& path, glm::ivec2 size) {

@@ -42,7 +42,8 @@ bool picker(const char* label, const std::vector<std::string>& items, int& selec
 
 void technique_picker(Technique& technique) {
     if (ImGui::BeginCombo("technique", technique_info(technique).name)) {
-        for (const TechniqueInfo& t : shader_techniques()) {
+        // Not vdm yet: its table takes seconds to bake (docs/techniques/vdm.md, "Limits").
+        for (const TechniqueInfo& t : material_only_techniques()) {
             if (ImGui::Selectable(t.name, t.id == technique)) {
                 technique = t.id;
             }

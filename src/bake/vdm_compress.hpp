@@ -23,7 +23,8 @@ enum class VdmQuantization { float16, unorm8 };
 struct VdmCompressOptions {
     int rank = 32;            // components of t; a multiple of 4 (one RGBA layer per 4)
     int silhouette_rank = 8;  // components of the max-polar map; a multiple of 4
-    VdmQuantization quantization = VdmQuantization::float16;
+    // unorm8: half float16's bytes for 1-2 % more uv error (docs/techniques/vdm_compression.md).
+    VdmQuantization quantization = VdmQuantization::unorm8;
     // Factorize A diag(w) instead of A, w the uv texels per unit of t at each column's polar
     // angle (s tan θ_k size, θ = 0 taking half of θ_1's), then divide w out of E: the truncation
     // then minimises the squared uv error that measure_compression reports, instead of the error

@@ -506,6 +506,10 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
       << "<a href=\"../results.json\">results.json</a> (the sweep, the rows and this summary). "
       << "What the numbers mean: docs/metrics.md; how to read this page: docs/compare.md.</p>\n"
       << "<nav><a href=\"#summary\">summary</a><a href=\"#frontier\">cost and quality</a>"
+      << (std::any_of(result.rows.begin(), result.rows.end(),
+                      [](const SweepRow& r) { return r.technique == "vdm"; })
+              ? "<a href=\"#vdm\">VDM figure</a>"
+              : "")
       << "<a href=\"#animations\">animations</a><a href=\"#views\">every view</a></nav>\n"
       << "<h2 id=\"summary\">Summary, best first</h2>\n<p>Each number is the mean over the "
       << "views of the per-frame value (uv error over the pixels both frames cover). "

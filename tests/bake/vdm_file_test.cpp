@@ -336,10 +336,19 @@ TEST(VdmCachePath, FollowsXdgAndKeysEveryInput) {
     l = layout;
     l.depth_scale = 0.1f;
     add(kHash, l, options);
-    add(kHash, layout, {16, 8, VdmQuantization::float16});
-    add(kHash, layout, {32, 4, VdmQuantization::float16});
-    add(kHash, layout, {32, 8, VdmQuantization::unorm8});
-    add(kHash, layout, {32, 8, VdmQuantization::float16, !options.uv_weighted});
+    VdmCompressOptions o = options;
+    o.rank = 16;
+    add(kHash, layout, o);
+    o = options;
+    o.silhouette_rank = 4;
+    add(kHash, layout, o);
+    o = options;
+    o.quantization = options.quantization == VdmQuantization::unorm8 ? VdmQuantization::float16
+                                                                     : VdmQuantization::unorm8;
+    add(kHash, layout, o);
+    o = options;
+    o.uv_weighted = !options.uv_weighted;
+    add(kHash, layout, o);
 }
 
 }  // namespace

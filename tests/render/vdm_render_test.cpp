@@ -78,7 +78,7 @@ std::int64_t count(const std::vector<std::uint8_t>& flags) {
 }
 
 TEST(VdmRender, PlaneMatchesTruth) {
-    // Measured (texels, mean uv error vs truth): vdm 0.073 / 0.029 / 0.192 at pitch 35 / 60 /
+    // Measured (texels, mean uv error vs truth): vdm 0.073 / 0.029 / 0.193 at pitch 35 / 60 /
     // 15, pom (32 layers) 0.124 / 0.044 / 0.709. The limits leave ~40% for bake changes; vdm
     // must also beat pom, whose error is its layer sampling. Coverage: the plane's own border
     // is a silhouette truth has (the displaced edge lies lower) and neither technique knows
@@ -119,7 +119,7 @@ TEST(VdmRender, SilhouettesOnCurvedMeshesFollowTruth) {
             static_cast<long long>(pom_wrong), vdm.metrics.uv_p95, pom.metrics.uv_p95);
         EXPECT_GT(band, 0);
         EXPECT_LT(vdm_wrong, pom_wrong);
-        // Measured: sphere 25 of 86, cylinder 71 of 107 (its cap rims are creases whose
+        // Measured: sphere 26 of 86, cylinder 71 of 107 (its cap rims are creases whose
         // displaced shells part in truth, a silhouette no per-pixel technique sees).
         EXPECT_LE(double(vdm_wrong), (mesh == "sphere" ? 0.45 : 0.85) * double(band)) << mesh;
     }

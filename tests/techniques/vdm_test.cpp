@@ -46,6 +46,9 @@ VdmTextures bake_table(const Texture2D& field, float depth_scale, int rank) {
     VdmCompressOptions compress;
     compress.rank = rank;
     compress.silhouette_rank = 4;
+    // float16: the tolerances below are its 2^-11 relative rounding (unorm8's error depends on
+    // each component's range instead).
+    compress.quantization = VdmQuantization::float16;
     return make_vdm_textures(compress_vdm(bake_vdm(field, bake), compress), 1);
 }
 
