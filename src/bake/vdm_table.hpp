@@ -29,10 +29,10 @@ inline constexpr float kVdmNoHit = -1.0f;
 
 // The table's sampling; the bake's flags, the file's header and the shader's VdmParams.
 struct VdmLayout {
-    int size = 128;            // texels per side; ray origins at texel centres (x + 0.5) / size
-    int polar_count = 8;       // θ_k = k / (polar_count - 1) * max_polar, k = 0 .. count - 1
-    int azimuth_count = 32;    // φ_j = j * 2π / azimuth_count (periodic)
-    int curvature_count = 16;  // even; c_i = (i - (count/2 - 1)) / (count/2) * max_curvature
+    int size = 128;                // texels per side; ray origins at texel centres (x + 0.5) / size
+    int polar_count = 8;           // θ_k = k / (polar_count - 1) * max_polar, k = 0 .. count - 1
+    int azimuth_count = 32;        // φ_j = j * 2π / azimuth_count (periodic)
+    int curvature_count = 16;      // even; c_i = (i - (count/2 - 1)) / (count/2) * max_curvature
     float max_polar = 1.3962634f;  // 80°, radians; views beyond it reuse the last polar sample
     float max_curvature = 4.0f;    // 1/uv units: covers every built-in mesh (docs/meshes.md)
     float depth_scale = 0.05f;     // the shell depth s (uv units) the table was baked for
