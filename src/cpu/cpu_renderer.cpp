@@ -3,7 +3,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-
 #include <optional>
 
 #include "bake/vdm_textures.hpp"
