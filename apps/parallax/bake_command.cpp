@@ -11,6 +11,7 @@
 #include "bake/vdm_source.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/procedural_materials.hpp"
 
 namespace parallax::cli {
 namespace {
@@ -31,15 +32,6 @@ struct BakeVdmFlags {
     std::string out;
     bool force = false;
 };
-
-bool is_builtin(const std::string& name) {
-    for (const std::string& builtin : builtin_material_names()) {
-        if (builtin == name) {
-            return true;
-        }
-    }
-    return false;
-}
 
 VdmQuantization parse_quantization(const std::string& name) {
     if (name == "float16") {
@@ -104,7 +96,7 @@ Action add_bake_command(CLI::App& app) {
     vdm->add_flag("--force", flags->force, "Replace --out if it exists");
     return [flags] {
         SceneDescription d;
-        if (is_builtin(flags->material)) {
+        if (is_builtin_material(flags->material)) {
             d.material.builtin = flags->material;
             d.material.builtin_size = flags->material_size;
         } else {

@@ -100,11 +100,6 @@ void check_shadow_method(const std::string& method, Technique technique) {
     }
 }
 
-bool is_builtin(const std::string& name) {
-    const auto names = builtin_material_names();
-    return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 }  // namespace
 
 SceneDescription SceneFlags::describe() const {
@@ -114,7 +109,7 @@ SceneDescription SceneFlags::describe() const {
     }
     const auto has = [&](const char* name) { return given(options, name); };
     if (has("--material")) {
-        if (is_builtin(material)) {
+        if (is_builtin_material(material)) {
             s.material = MaterialSource{};
             s.material.builtin = material;
         } else {
@@ -182,7 +177,8 @@ SceneDescription SceneFlags::describe() const {
 std::vector<std::string> SceneFlags::input_files() const {
     std::vector<std::string> files;
     for (const std::string& f :
-         {scene_file, is_builtin(material) ? std::string() : material, height_map, vdm_table}) {
+         {scene_file, is_builtin_material(material) ? std::string() : material, height_map,
+          vdm_table}) {
         if (!f.empty())
             files.push_back(f);
     }

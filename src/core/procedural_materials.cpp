@@ -38,6 +38,15 @@ std::vector<std::string> builtin_material_names() {
     return names;
 }
 
+bool is_builtin_material(std::string_view name) {
+    for (const BuiltinMaterial& builtin : kBuiltins) {
+        if (name == builtin.name) {
+            return true;
+        }
+    }
+    return false;
+}
+
 Material builtin_material(std::string_view name, int size) {
     for (const BuiltinMaterial& builtin : kBuiltins) {
         if (name != builtin.name) {

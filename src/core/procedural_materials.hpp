@@ -19,5 +19,7 @@ Material builtin_material(std::string_view name, int size = 512);
 
 // "bricks", "cobbles", "spikes", in that order.
 std::vector<std::string> builtin_material_names();
+// Whether `name` is one of builtin_material_names().
+bool is_builtin_material(std::string_view name);
 
 }  // namespace parallax
