@@ -156,19 +156,26 @@ Scene wavy_scene(int size, float depth_scale) {
     return testing::height_field_scene(d, size, wavy);
 }
 
+// Deep enough for the wavy field's crests to occlude.
+constexpr float kWavyDepth = 0.15f;
+
+VdmRawTable bake_wavy(const Scene& scene, int size) {
+    VdmBakeOptions options;
+    options.layout = small_layout(size);
+    options.layout.depth_scale = kWavyDepth;
+    return bake_vdm(scene.texture, options);
+}
+
 TEST(VdmBakeFlat, WavyFieldMatchesAMarchOfTheSameSurface) {
     constexpr int kSize = 32;
-    const Scene scene = wavy_scene(kSize, 0.15f);
-    VdmBakeOptions options;
-    options.layout = small_layout(kSize);
-    options.layout.depth_scale = 0.15f;
-    const VdmLayout& l = options.layout;
-    const VdmRawTable table = bake_vdm(scene.texture, options);
+    const Scene scene = wavy_scene(kSize, kWavyDepth);
+    const VdmRawTable table = bake_wavy(scene, kSize);
+    const VdmLayout& l = table.layout;
     const TriangulatedField field = triangulate(scene.texture, kSize);
     const int flat = l.curvature_count / 2 - 1;
     double worst = 0.0;
     int compared = 0;
-    // Every 7th texel (a spread of positions in and across cells), every direction.
+    // Every 3rd texel (a spread of positions in and across cells), every direction.
     for (int texel = 0; texel < l.texel_count(); texel += 3) {
         const glm::dvec2 uv0((texel % kSize + 0.5) / kSize, (texel / kSize + 0.5) / kSize);
         for (int j = 0; j < l.azimuth_count; ++j) {
@@ -202,12 +209,9 @@ TEST(VdmBakeFlat, WavyFieldMatchesAMarchOfTheSameSurface) {
 // the bottom row advances first), so the surfaces differ in those cells by design of truth.
 TEST(VdmBakeFlat, FlatSurfaceIsTruthsSurface) {
     constexpr int kSize = 32;
-    const Scene scene = wavy_scene(kSize, 0.15f);
-    VdmBakeOptions options;
-    options.layout = small_layout(kSize);
-    options.layout.depth_scale = 0.15f;
-    const VdmLayout& l = options.layout;
-    const VdmRawTable table = bake_vdm(scene.texture, options);
+    const Scene scene = wavy_scene(kSize, kWavyDepth);
+    const VdmRawTable table = bake_wavy(scene, kSize);
+    const VdmLayout& l = table.layout;
     const MicroMesh mesh = build_micro_mesh(scene, TruthOptions{});
     const EmbreeBvh bvh(mesh);
     RTCIntersectContext context;
