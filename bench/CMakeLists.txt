@@ -13,3 +13,10 @@ parallax_warnings(parallax_vdm_bake_bench)
 add_executable(parallax_vdm_compression_sweep vdm_compression_sweep.cpp)
 target_link_libraries(parallax_vdm_compression_sweep PRIVATE parallax_core)
 parallax_warnings(parallax_vdm_compression_sweep)
+
+# Truth against the exact bilinear field and its converged self (docs/truth.md, "Accuracy"); the
+# independent exact caster lives with the truth tests.
+add_executable(parallax_truth_accuracy_sweep truth_accuracy_sweep.cpp)
+target_include_directories(parallax_truth_accuracy_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(parallax_truth_accuracy_sweep PRIVATE parallax_core)
+parallax_warnings(parallax_truth_accuracy_sweep)

@@ -18,7 +18,7 @@ struct RenderFlags {
     bool no_aov = false;
     bool quiet = false;
     std::string backend = "cpu";
-    float truth_density = 1.0f;
+    float truth_density = TruthOptions{}.vertices_per_texel;
 };
 
 std::filesystem::path with_extension(const std::string& path, const char* extension) {

@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/error.hpp"
+#include "truth/crease_walls.hpp"
 
 namespace parallax {
 namespace {
@@ -118,10 +119,15 @@ class Tessellator {
         return p;
     }
 
+    // The edge point that row r ends on, on A-C (right) or A-B: round(r * n / rows), in integers.
+    static int row_end_index(const TrianglePlan& p, int r, bool right) {
+        const int n = right ? p.right : p.left;
+        return int((2 * std::int64_t(r) * n + p.rows) / (2 * std::int64_t(p.rows)));
+    }
+
     RowEnd row_end(std::size_t t, const TrianglePlan& p, int r, bool right) const {
         const int n = right ? p.right : p.left;
-        // round(r * n / rows), in integers.
-        const int k = int((2 * std::int64_t(r) * n + p.rows) / (2 * std::int64_t(p.rows)));
+        const int k = row_end_index(p, r, right);
         const float s = float(k) / float(n);
         return {edge_point(corner(t, p, 0), corner(t, p, right ? 2 : 1), k, n),
                 right ? glm::vec3(1.0f - s, 0.0f, s) : glm::vec3(1.0f - s, s, 0.0f)};
@@ -218,6 +224,40 @@ void build_row(const Tessellator& tess, const TrianglePlan& p, const RowTask& ta
     }
 }
 
+// The micro-vertices along base triangle t's edges, from its row tasks (rows 0..rows): row r's
+// first point lies on A-B at that edge's point round(r n / rows) and its last on A-C, so the
+// rows' ends visit every edge point, some twice (rows >= n); row `rows` is B-C itself.
+BaseEdgeVertices edge_vertices(const TrianglePlan& p, const RowTask* rows) {
+    std::vector<std::uint32_t> ab;
+    std::vector<std::uint32_t> ac;
+    for (int r = 0; r <= p.rows; ++r) {
+        const std::uint32_t first = std::uint32_t(rows[r].first_vertex);
+        const auto new_point = [&](bool right) {
+            return r == 0 || Tessellator::row_end_index(p, r, right) !=
+                                 Tessellator::row_end_index(p, r - 1, right);
+        };
+        if (new_point(false)) {
+            ab.push_back(first);
+        }
+        if (new_point(true)) {
+            ac.push_back(first + std::uint32_t(rows[r].segments));
+        }
+    }
+    std::vector<std::uint32_t> bc;
+    const RowTask& bottom = rows[p.rows];
+    for (std::int64_t k = 0; k <= bottom.segments; ++k) {
+        bc.push_back(std::uint32_t(bottom.first_vertex + k));
+    }
+    // A, B, C are the base corners rotation, rotation + 1, rotation + 2: A-B is base edge
+    // `rotation`, B-C the next one and C-A (A-C reversed) the one after.
+    BaseEdgeVertices edges;
+    std::reverse(ac.begin(), ac.end());
+    edges[std::size_t(p.rotation)] = std::move(ab);
+    edges[std::size_t((p.rotation + 1) % 3)] = std::move(bc);
+    edges[std::size_t((p.rotation + 2) % 3)] = std::move(ac);
+    return edges;
+}
+
 }  // namespace
 
 std::vector<Varyings> world_vertices(const Scene& scene) {
@@ -264,7 +304,8 @@ std::int64_t MicroMesh::memory_bytes() const {
                         base_triangles.capacity() * sizeof(glm::uvec3) +
                         first_triangle.capacity() * sizeof(std::int64_t) +
                         (positions.capacity() + base_weights.capacity()) * sizeof(float) +
-                        indices.capacity() * sizeof(std::uint32_t));
+                        indices.capacity() * sizeof(std::uint32_t) +
+                        wall_owners.capacity() * sizeof(glm::uvec3));
 }
 
 std::size_t MicroMesh::base_triangle(std::uint32_t primitive) const {
@@ -273,16 +314,50 @@ std::size_t MicroMesh::base_triangle(std::uint32_t primitive) const {
         first_triangle.begin() - 1);
 }
 
-Varyings MicroMesh::base_varyings(std::uint32_t primitive, float u, float v) const {
-    const glm::uvec3& t = base_triangles[base_triangle(primitive)];
+MicroMesh::BasePoint MicroMesh::base_point(std::uint32_t primitive, float u, float v) const {
     const float corner_weight[3] = {1.0f - u - v, u, v};
-    glm::vec2 w(0.0f);  // weights of base corners 1 and 2
-    for (int k = 0; k < 3; ++k) {
-        const std::size_t vertex = indices[3 * std::size_t(primitive) + k];
-        w += glm::vec2(base_weights[2 * vertex], base_weights[2 * vertex + 1]) * corner_weight[k];
+    std::size_t owner = 0;
+    bool counts[3] = {true, true, true};  // the corners made on the owner
+    if (std::int64_t(primitive) < face_triangle_count()) {
+        owner = base_triangle(primitive);
+    } else {
+        // A wall: the owner whose corners weigh most at the point, its corners' weights
+        // renormalised (their base weights are on its triangle only).
+        const glm::uvec3 owners = wall_owners[std::size_t(primitive - face_triangle_count())];
+        float best = -1.0f;
+        for (int k = 0; k < 3; ++k) {
+            float weight = 0.0f;
+            for (int c = 0; c < 3; ++c) {
+                weight += owners[c] == owners[k] ? corner_weight[c] : 0.0f;
+            }
+            if (weight > best) {
+                best = weight;
+                owner = owners[k];
+            }
+        }
+        for (int c = 0; c < 3; ++c) {
+            counts[c] = owners[c] == owner;
+        }
     }
-    return blend(base_vertices[t[0]], base_vertices[t[1]], base_vertices[t[2]],
-                 glm::vec3(1.0f - w.x - w.y, w.x, w.y));
+    glm::vec2 w(0.0f);  // weights of base corners 1 and 2
+    float total = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+        if (counts[k]) {
+            const std::size_t vertex = indices[3 * std::size_t(primitive) + k];
+            w += glm::vec2(base_weights[2 * vertex], base_weights[2 * vertex + 1]) *
+                 corner_weight[k];
+            total += corner_weight[k];
+        }
+    }
+    if (total > 0.0f && total != 1.0f) {
+        w /= total;
+    }
+    return {owner, glm::vec3(1.0f - w.x - w.y, w.x, w.y)};
+}
+
+Varyings MicroMesh::base_varyings(const BasePoint& p) const {
+    const glm::uvec3& t = base_triangles[p.triangle];
+    return blend(base_vertices[t[0]], base_vertices[t[1]], base_vertices[t[2]], p.weights);
 }
 
 MicroMesh build_micro_mesh(const Scene& scene, const TruthOptions& options) {
@@ -356,6 +431,12 @@ MicroMesh build_micro_mesh(const Scene& scene, const TruthOptions& options) {
                               build_row(tess, plans[tasks[k].triangle], tasks[k], scene, m);
                           }
                       });
+
+    std::vector<BaseEdgeVertices> edges(base_count);
+    for (std::size_t t = 0, task = 0; t < base_count; task += std::size_t(plans[t].rows) + 1, ++t) {
+        edges[t] = edge_vertices(plans[t], &tasks[task]);
+    }
+    add_crease_walls(m, edges);
     return m;
 }
 

@@ -43,17 +43,29 @@ struct MicroMesh {
     // rest): where on the base triangle it was made.
     std::vector<float> base_weights;
     std::vector<std::uint32_t> indices;  // 3 per micro-triangle, counter-clockwise like the base
+    // After the faces' micro-triangles, the crease walls' (crease_walls.hpp): per wall triangle,
+    // the base triangle each of its corners was made on.
+    std::vector<glm::uvec3> wall_owners;
 
     std::int64_t vertex_count() const { return std::int64_t(positions.size() / 3); }
     std::int64_t triangle_count() const { return std::int64_t(indices.size() / 3); }
+    std::int64_t face_triangle_count() const { return first_triangle.back(); }
     std::int64_t memory_bytes() const;
 
-    // The base triangle that micro-triangle `primitive` (Embree's primID) belongs to.
+    // The base triangle that face micro-triangle `primitive` (Embree's primID) belongs to.
     std::size_t base_triangle(std::uint32_t primitive) const;
-    // The base triangle's varyings at a point of micro-triangle `primitive` with Embree's
-    // barycentrics (u, v) (weights 1 - u - v, u, v on its corners), blended like the rasterizer
-    // blends the coarse triangle: linear in the base barycentrics, not renormalised.
-    Varyings base_varyings(std::uint32_t primitive, float u, float v) const;
+    // Where on the base mesh a point of micro-triangle `primitive` with Embree's barycentrics
+    // (u, v) (weights 1 - u - v, u, v on its corners) was made: its base triangle and the
+    // weights on that triangle's corners. A wall point belongs to the face whose corners weigh
+    // most there: a wall shows the texel of the nearer displaced edge.
+    struct BasePoint {
+        std::size_t triangle;
+        glm::vec3 weights;
+    };
+    BasePoint base_point(std::uint32_t primitive, float u, float v) const;
+    // The base triangle's varyings at `p`, blended like the rasterizer blends the coarse
+    // triangle: linear in the base barycentrics, not renormalised.
+    Varyings base_varyings(const BasePoint& p) const;
 };
 
 // The scene's mesh in world space, per vertex: the rasterizer's vertex-stage formulas
@@ -65,8 +77,9 @@ std::vector<Varyings> world_vertices(const Scene& scene);
 int edge_segments(glm::vec2 uv_p, glm::vec2 uv_q, glm::ivec2 texture_size,
                   float vertices_per_texel);
 
-// Throws parallax::Error for vertices_per_texel outside [1, 1e4] or a mesh over
-// kMaxMicroTriangles (before allocating it).
+// The faces' micro-triangles, then the walls that close the shell at creases
+// (crease_walls.hpp). Throws parallax::Error for vertices_per_texel outside [1, 1e4] or a mesh
+// over kMaxMicroTriangles (before allocating it).
 MicroMesh build_micro_mesh(const Scene& scene, const TruthOptions& options);
 
 }  // namespace parallax

@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/error.hpp"
 #include "cpu/coarse_surface.hpp"
 #include "cpu/cpu_renderer.hpp"
+#include "truth/exact_hit.hpp"
 #include "truth/truth_scene_impl.hpp"
 
 namespace parallax {
@@ -108,15 +110,45 @@ bool occluded(RTCScene scene, const Light& light, glm::vec3 point, const glm::ve
     return ray.tfar < 0.0f;  // Embree sets tfar to -inf on an occlusion
 }
 
-// Shading of a hit on micro-triangle `primitive` at Embree's barycentrics (u, v): the base frame
-// and uv there, the same shading as every technique, with the shadow ray's answer.
+// The point of the displaced surface that the ray from `eye` along `direction` hits on
+// micro-triangle `primitive` at Embree's barycentrics (u, v) and distance t: on a face, the
+// exact hit next to it where Newton's method finds one (exact_hit.hpp), else the micro-hit.
+MicroMesh::BasePoint surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::vec3 eye,
+                                 glm::vec3 direction, std::uint32_t primitive, float u, float v,
+                                 float t, glm::vec3& point) {
+    const MicroMesh& m = truth.mesh;
+    MicroMesh::BasePoint base = m.base_point(primitive, u, v);
+    point = eye + direction * t;
+    if (std::int64_t(primitive) >= m.face_triangle_count()) {
+        return base;  // a crease wall: flat by definition
+    }
+    const glm::uvec3& corners = m.base_triangles[base.triangle];
+    const std::optional<SurfacePoint> exact = exact_surface_hit(
+        m.base_vertices[corners[0]], m.base_vertices[corners[1]], m.base_vertices[corners[2]],
+        scene.texture, scene.description.depth_scale, glm::dvec3(eye), glm::dvec3(direction),
+        {glm::dvec3(base.weights), double(t)});
+    if (exact) {
+        base.weights = glm::vec3(exact->weights);
+        point = glm::vec3(glm::dvec3(eye) + glm::dvec3(direction) * exact->t);
+    }
+    return base;
+}
+
+// Shading of a hit on micro-triangle `primitive` at Embree's barycentrics (u, v) and distance
+// t along `direction`: the base frame and uv at the exact surface point, the same shading as
+// every technique, with the shadow ray's answer. The shadow ray starts from the micro-hit, off
+// its micro-triangle, so it cannot hit that triangle again (the exact point may lie a chord's
+// sag below it).
 CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScene rtc_scene,
                        shader::sampler2D material, const shader::ShadingInputs& shading,
-                       glm::vec3 eye, std::uint32_t primitive, float u, float v, float lod) {
-    const Varyings base = truth.mesh.base_varyings(primitive, u, v);
+                       glm::vec3 eye, glm::vec3 direction, std::uint32_t primitive, float u,
+                       float v, float t, float lod) {
+    glm::vec3 point;
+    const Varyings base = truth.mesh.base_varyings(
+        surface_hit(truth, scene, eye, direction, primitive, u, v, t, point));
     glm::vec3 corner[3];
     micro_triangle(truth.mesh, primitive, corner);
-    const glm::vec3 point = corner[0] * (1.0f - u - v) + corner[1] * u + corner[2] * v;
+    const glm::vec3 micro_point = corner[0] * (1.0f - u - v) + corner[1] * u + corner[2] * v;
 
     // The base tangent frame, re-orthonormalised as the rasterizer's fragment setup does.
     SurfaceFragment frame;
@@ -129,7 +161,7 @@ CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCSce
     const glm::vec3 to_eye = eye - point;
     const float eye_distance = glm::length(to_eye);
     const Light& light = scene.description.light;
-    const bool shadowed = occluded(rtc_scene, light, point, corner, to_eye / eye_distance);
+    const bool shadowed = occluded(rtc_scene, light, micro_point, corner, to_eye / eye_distance);
 
     shader::ShadingInputs s = shading;
     s.view_ts = to_tangent_space(frame, to_eye / eye_distance);
@@ -193,8 +225,9 @@ void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame) {
                 // where the coarse mesh covers the pixel (level 0 on the thin outline where only
                 // truth does).
                 const float lod = tile.fragment(x, y, f) ? f.lod : 0.0f;
-                const CoveredPixel p = shade_hit(scene, t, rtc_scene, material, shading, rays.eye(),
-                                                 ray.hit.primID, ray.hit.u, ray.hit.v, lod);
+                const CoveredPixel p =
+                    shade_hit(scene, t, rtc_scene, material, shading, rays.eye(), direction,
+                              ray.hit.primID, ray.hit.u, ray.hit.v, ray.ray.tfar, lod);
                 write_covered(frame, i, p);
                 tile_shading_fetches += p.shading_fetches;
             }

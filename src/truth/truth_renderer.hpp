@@ -1,8 +1,10 @@
 // The ground truth (DESIGN.md, "truth"): the really displaced surface, ray traced with Embree 3.
-// The base mesh is tessellated into a micro-mesh (at least one vertex per texel by default),
-// each vertex displaced along the interpolated normal by -(1 - D) * depth_scale * uv_scale
-// world units (bilinear D, docs/conventions.md, docs/truth.md), and one primary ray per pixel
-// centre is traced through it, plus a shadow ray from each hit towards the light. Hits are
+// The base mesh is tessellated into a micro-mesh (two vertices per texel by default, on the
+// texel centres), each vertex displaced along the interpolated normal by
+// -(1 - D) * depth_scale * uv_scale world units (bilinear D, docs/conventions.md,
+// docs/truth.md), closed by walls at creases; one primary ray per pixel centre is traced
+// through it, its hit refined to the exact displaced surface, plus a shadow ray from each hit
+// towards the light. Hits are
 // shaded with the same shared shading function as every technique, at the hit's uv, so truth
 // and a technique differ only where their intersections (uv, coverage) and shadows differ.
 #pragma once
@@ -16,7 +18,12 @@
 namespace parallax {
 
 struct TruthOptions {
-    float vertices_per_texel = 1.0f;  // micro-mesh density along each uv direction, >= 1
+    // Micro-mesh density along each uv direction, >= 1. An even density puts micro-vertices on
+    // the texel centres (on meshes whose vertices sit on texel corners, as the built-in ones
+    // do), where the bilinear field has its kinks: the micro-mesh then never cuts a one-texel
+    // wall's top, and the exact hit (exact_hit.hpp) does the rest. docs/truth.md, "Accuracy",
+    // has the measurements behind 2.
+    float vertices_per_texel = 2.0f;
 };
 
 // The displaced micro-mesh of a scene's material, mesh, uv transform and depth scale, in an

@@ -199,20 +199,20 @@ TEST(VdmBakeFlat, WavyFieldMatchesAMarchOfTheSameSurface) {
 }
 
 // The same rays through truth's micro-mesh of the plane (2 x 2 world units, uv [0, 2]^2, one
-// uv unit per world unit, x = u - 1, z = 1 - v, y = N) built by truth's own code: the bake's
-// flat surface must be truth's surface. Origins move by (0.5, 0.5) uv into the plane's middle:
-// 16 texels, so the vertices still lie on texel corners, and `wavy` (sin 4πu, cos 2π(u + v))
-// is periodic under that shift, so they see the same field. Rays whose bake hit lies within
-// 0.02 uv of the plane's near edges, or in the last texel column or row before u = 2 or v = 2,
-// are skipped: the plane ends there, and truth's strip zipper splits the last cell of every
-// row along the other diagonal (micro_mesh.cpp, build_row: at i = r - 1 the parameters tie and
-// the bottom row advances first), so the surfaces differ in those cells by design of truth.
+// uv unit per world unit, x = u - 1, z = 1 - v, y = N) built by truth's own code at the bake's
+// one vertex per texel: the bake's flat surface must be that micro-mesh. Origins move by (0.5, 0.5)
+// uv into the plane's middle: 16 texels, so the vertices still lie on texel corners, and `wavy`
+// (sin 4πu, cos 2π(u + v)) is periodic under that shift, so they see the same field. Rays whose
+// bake hit lies within 0.02 uv of the plane's near edges, or in the last texel column or row before
+// u = 2 or v = 2, are skipped: the plane ends there, and truth's strip zipper splits the last cell
+// of every row along the other diagonal (micro_mesh.cpp, build_row: at i = r - 1 the parameters tie
+// and the bottom row advances first), so the surfaces differ in those cells by design of truth.
 TEST(VdmBakeFlat, FlatSurfaceIsTruthsSurface) {
     constexpr int kSize = 32;
     const Scene scene = wavy_scene(kSize, kWavyDepth);
     const VdmRawTable table = bake_wavy(scene, kSize);
     const VdmLayout& l = table.layout;
-    const MicroMesh mesh = build_micro_mesh(scene, TruthOptions{});
+    const MicroMesh mesh = build_micro_mesh(scene, TruthOptions{1.0f});  // the bake's density
     const EmbreeBvh bvh(mesh);
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -254,7 +254,8 @@ TEST(VdmBakeFlat, FlatSurfaceIsTruthsSurface) {
                 if (theta == 0.0) {
                     truth_t = (double(rh.ray.tfar) - lift) / s;
                 } else {
-                    const glm::vec2 hit = mesh.base_varyings(rh.hit.primID, rh.hit.u, rh.hit.v).uv;
+                    const glm::vec2 hit =
+                        mesh.base_varyings(mesh.base_point(rh.hit.primID, rh.hit.u, rh.hit.v)).uv;
                     truth_t = glm::dot(uv0 - glm::dvec2(hit), w) / (s * std::tan(theta));
                 }
                 worst = std::max(worst, std::fabs(t - truth_t));

@@ -78,14 +78,19 @@ std::int64_t count(const std::vector<std::uint8_t>& flags) {
 }
 
 TEST(VdmRender, PlaneMatchesTruth) {
-    // Measured (texels, mean uv error vs truth): vdm 0.073 / 0.029 / 0.193 at pitch 35 / 60 /
-    // 15, pom (32 layers) 0.124 / 0.044 / 0.709. The limits leave ~40% for bake changes; vdm
-    // must also beat pom, whose error is its layer sampling. Coverage: the plane's own border
-    // is a silhouette truth has (the displaced edge lies lower) and neither technique knows
-    // (the base is flat there), so vdm may miss it no more than pom does.
+    // Measured (texels, mean uv error vs the exact truth): vdm 0.129 / 0.077 / 0.248 at pitch
+    // 35 / 60 / 15, pom (32 layers) 0.147 / 0.015 / 0.848. The limits leave ~20-30% for bake
+    // changes. vdm must also beat pom at the lower views, where pom's layer sampling misses; at
+    // 60° pom's 32 layers are finer than vdm's 8 polar samples interpolate. (The bake's micro-
+    // mesh has its vertices on the table texels' corners, so it flattens the bricks' one-texel
+    // features that truth now traces exactly: at two vertices per texel vdm measures 0.086 /
+    // 0.048 / 0.149, at four times the bake's cost.) Coverage: the plane's own border is a
+    // silhouette truth has (the displaced edge lies lower) and neither technique knows (the
+    // base is flat there), so vdm may miss it no more than pom does.
     const struct {
         float pitch, uv_mean;
-    } cases[] = {{35.0f, 0.10f}, {60.0f, 0.05f}, {15.0f, 0.27f}};
+        bool beats_pom;
+    } cases[] = {{35.0f, 0.16f, true}, {60.0f, 0.10f, false}, {15.0f, 0.30f, true}};
     for (const auto& c : cases) {
         SceneDescription d = base_scene("plane");
         d.camera.pitch_deg = c.pitch;
@@ -97,7 +102,9 @@ TEST(VdmRender, PlaneMatchesTruth) {
             c.pitch, vdm.metrics.uv_mean, pom.metrics.uv_mean, vdm.metrics.coverage_mismatch,
             pom.metrics.coverage_mismatch);
         EXPECT_LE(vdm.metrics.uv_mean, c.uv_mean) << c.pitch;
-        EXPECT_LT(vdm.metrics.uv_mean, pom.metrics.uv_mean) << c.pitch;
+        if (c.beats_pom) {
+            EXPECT_LT(vdm.metrics.uv_mean, pom.metrics.uv_mean) << c.pitch;
+        }
         EXPECT_LE(vdm.metrics.coverage_mismatch, pom.metrics.coverage_mismatch + 1e-3) << c.pitch;
     }
 }
@@ -138,14 +145,16 @@ TEST(VdmRender, ShadowsAgreeWithTruthsShadowRays) {
             static_cast<long long>(vdm.metrics.compared_pixels),
             static_cast<long long>(vdm.technique_shadowed),
             static_cast<long long>(vdm.truth_shadowed));
-        // Measured 0.014 (plane) and 0.024 (sphere), with truth shadowing 4.5 % and 6.5 % of
+        // Measured 0.020 (plane) and 0.036 (sphere), with truth shadowing 4.2 % and 7.8 % of
         // the pixels: "no shadows at all" would mismatch that much, so the test also asks for
-        // less than half of it. The pixels that differ line the shadows' edges, where the table's
-        // interpolation between texels and light directions moves an edge by a texel or so.
+        // less than half of it. (Against truth's earlier micro-mesh, which flattened one-texel
+        // features, the sphere measured 0.024.) The pixels that differ line the shadows' edges,
+        // where the table's interpolation between texels and light directions moves an edge by a
+        // texel or so.
         const double truth_fraction =
             double(vdm.truth_shadowed) / double(vdm.metrics.compared_pixels);
         EXPECT_GT(truth_fraction, 0.02) << mesh << ": the light must cast shadows to compare";
-        EXPECT_LE(vdm.metrics.shadow_mismatch, mesh == "plane" ? 0.025 : 0.04) << mesh;
+        EXPECT_LE(vdm.metrics.shadow_mismatch, mesh == "plane" ? 0.025 : 0.045) << mesh;
         EXPECT_LE(vdm.metrics.shadow_mismatch, 0.5 * truth_fraction) << mesh;
     }
 }

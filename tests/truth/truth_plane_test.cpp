@@ -109,21 +109,21 @@ TEST(TruthPlane, PlanarRampHitsTheTiltedPlane) {
 }
 
 // A step: D = 1 for u < 0.5, 0.2 beyond (clamp wrap). Seen from +x, rays that reach u = 0.5
-// between the floor and the top hit the step's wall there. The bilinear field ramps from 1 to
-// 0.2 between the texel centres 31.5 / 64 and 32.5 / 64; the micro-mesh, whose grid points lie
-// at the texel corners k / 64, samples it at 31 / 64 (1), 32 / 64 (0.6) and 33 / 64 (0.2): a
-// planar ramp two texels wide centred on the wall. So every wall hit lies within 1 texel of
-// u = 0.5, and exactly (up to rounding) on that ramp.
-TEST(TruthPlane, StepWallIsHitWithinTheMicroMeshRamp) {
+// between the floor and the top hit the step's wall there. The bilinear field the techniques
+// sample ramps from 1 to 0.2 between the texel centres 31.5 / 64 and 32.5 / 64: a planar ramp
+// one texel wide centred on the wall. Truth's micro-vertices lie on those centres and its hits
+// are exact, so every wall hit lies within half a texel of u = 0.5, on that ramp up to
+// rounding.
+TEST(TruthPlane, StepWallIsHitOnTheBilinearRamp) {
     const SceneDescription d = plane_view(90.0f, 30.0f, 0.2f);
     const Scene scene = height_field_scene(
         d, kSize, [](glm::vec2 uv) { return uv.x < 0.5f ? 1.0f : 0.2f; }, Wrap::clamp_to_edge);
     const Frame f = render_truth(scene, TruthScene(scene));
     const double s = d.depth_scale;
     const double wall_x = 0.5 - 1.0;  // u = 0.5
-    // The ramp: D(u) = 1 - 0.4 (64 u - 31), so y = -(1 - D) s = -0.4 s (64 (x + 1) - 31).
-    const double ramp_slope = -0.4 * s * kSize;  // dy/dx
-    const double ramp_y0 = -0.4 * s * (kSize - 31.0);
+    // The ramp: D(u) = 1 - 0.8 (64 u - 31.5), so y = -(1 - D) s = -0.8 s (64 (x + 1) - 31.5).
+    const double ramp_slope = -0.8 * s * kSize;  // dy/dx
+    const double ramp_y0 = -0.8 * s * (kSize - 31.5);
     double worst_wall_u = 0.0;
     double worst_ramp = 0.0;
     int checked = 0;
@@ -135,8 +135,8 @@ TEST(TruthPlane, StepWallIsHitWithinTheMicroMeshRamp) {
             const double t_ramp = (ramp_y0 + ramp_slope * ray.origin.x - ray.origin.y) /
                                   (ray.direction.y - ramp_slope * ray.direction.x);
             const glm::dvec2 ramp_uv = plane_uv(ray.origin + t_ramp * ray.direction);
-            // Rays meeting the ramp strictly inside its two texels, away from the plane's edge.
-            if (std::fabs(ramp_uv.x * kSize - 32.0) > 0.95 || ramp_uv.y < 0.05 ||
+            // Rays meeting the ramp strictly inside its texel, away from the plane's edge.
+            if (std::fabs(ramp_uv.x * kSize - 32.0) > 0.45 || ramp_uv.y < 0.05 ||
                 ramp_uv.y > 1.95) {
                 continue;
             }
@@ -144,7 +144,7 @@ TEST(TruthPlane, StepWallIsHitWithinTheMicroMeshRamp) {
             ASSERT_EQ(f.mask[i], 1.0f);
             // The wall: u within the ramp's half-width of 0.5, v where the ray crosses it.
             const double v_slack = std::fabs(ray.direction.z / ray.direction.x) / kSize;
-            EXPECT_NEAR(f.u[i], 0.5, 1.0 / kSize) << "pixel " << x << "," << y;
+            EXPECT_NEAR(f.u[i], 0.5, 0.5 / kSize) << "pixel " << x << "," << y;
             EXPECT_NEAR(f.v[i], plane_uv(at_wall).y, v_slack) << "pixel " << x << "," << y;
             worst_wall_u = std::max(worst_wall_u, std::fabs(f.u[i] - 0.5) * kSize);
             worst_ramp = std::max({worst_ramp, std::fabs(f.u[i] - ramp_uv.x) * kSize,
@@ -153,8 +153,8 @@ TEST(TruthPlane, StepWallIsHitWithinTheMicroMeshRamp) {
         }
     }
     EXPECT_GT(checked, 50);
-    EXPECT_LE(worst_wall_u, 1.0);  // texels: the ramp's half-width
-    // 2e-4 texel (measured 2e-5) from the micro-mesh's ramp: rounding, as on the flat plane.
+    EXPECT_LE(worst_wall_u, 0.5);  // texels: the ramp's half-width
+    // 2e-4 texel from the bilinear ramp: rounding, as on the flat plane.
     EXPECT_LT(worst_ramp, 2e-4);
 }
 

@@ -64,9 +64,10 @@ TEST(TruthScene, ResolutionFollowsTheTexelsUnderEachEdge) {
     EXPECT_EQ(edge_segments({2.0f, 2.0f}, {0.0f, 0.0f}, {64, 64}, 2.0f), 256);
     EXPECT_EQ(edge_segments({0.0f, 0.0f}, {0.001f, 0.0f}, {64, 64}, 1.0f), 1);  // at least 1
     const Scene scene = constant_height_scene(small("plane"), 1.0f);
-    const TruthScene one(scene);
+    const TruthScene one(scene, TruthOptions{1.0f});
     EXPECT_EQ(one.triangle_count(), 2 * 128 * 128);  // exact: integers
-    const TruthScene two(scene, TruthOptions{2.0f});
+    const TruthScene two(scene);                     // the default density
+    EXPECT_EQ(TruthOptions{}.vertices_per_texel, 2.0f);
     EXPECT_EQ(two.triangle_count(), 2 * 256 * 256);
     EXPECT_GT(two.build_seconds(), 0.0);
     // At least the buffers: 12 bytes per vertex and per triangle.
@@ -80,8 +81,9 @@ TEST(TruthScene, ResolutionFollowsTheTexelsUnderEachEdge) {
 TEST(TruthScene, LongThinTrianglesGetRowsNotSquareGrids) {
     SceneDescription d = small("cylinder");
     d.material.builtin_size = 64;
-    const TruthScene truth(build_scene(d));
-    // 256 base triangles of at most 94 strips of at most 8 triangles each (measured 82384).
+    const TruthScene truth(build_scene(d), TruthOptions{1.0f});
+    // 256 base triangles of at most 94 strips of at most 8 triangles each (measured 82384,
+    // and 256 crease-wall triangles along the two rims).
     EXPECT_LT(truth.triangle_count(), 256 * 94 * 8);
     // At least one triangle per strip on the 128 side triangles.
     EXPECT_GT(truth.triangle_count(), 128 * 94);
@@ -97,7 +99,7 @@ TEST(TruthScene, SharedEdgesGiveBitIdenticalVertices) {
         return 0.5f + 0.4f * std::sin(40.0f * uv.x) * std::cos(33.0f * uv.y);
     };
     const Scene plane = testing::height_field_scene(small("plane"), 16, bumpy);
-    const TruthScene plane_truth(plane);
+    const TruthScene plane_truth(plane, TruthOptions{1.0f});
     int shared = 0;
     int single = 0;
     for (const auto& [edge, patches] : patch_boundaries(plane_truth.impl().mesh)) {
