@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/procedural_materials.hpp"
+#include "core/staged_files.hpp"
 
 namespace parallax::cli {
 namespace {
@@ -93,7 +94,8 @@ Action add_bake_command(CLI::App& app) {
         ->capture_default_str();
     vdm->add_option("--out", flags->out,
                     "Table file (.vdm); default: the cache that render --technique vdm reads");
-    vdm->add_flag("--force", flags->force, "Replace --out if it exists");
+    vdm->add_flag("--force", flags->force,
+                  "Replace --out if it exists (also one that appears during the bake)");
     return [flags] {
         SceneDescription d;
         if (is_builtin_material(flags->material)) {
@@ -144,21 +146,28 @@ Action add_bake_command(CLI::App& app) {
                 "--density and --silhouette-steps other than 1 and 6 need --out: the "
                 "cache that render reads holds bakes at the defaults");
         }
+        ProtectedInputs inputs;
+        inputs.add(d.material.albedo);
+        inputs.add(d.material.height);
         if (!out.empty()) {
-            check_output_path(flags->out, ".vdm", "--out", {flags->material, flags->height_map});
-            if (std::filesystem::exists(out) && !flags->force) {
-                throw Error("--out: '" + flags->out + "' exists (use --force to replace it)");
-            }
+            check_output_path(flags->out, ".vdm", "--out", inputs);
         }
         const Scene scene = build_scene(d);
         const std::filesystem::path target =
             out.empty() ? vdm_cache_path(scene.material.hash, options.bake.layout, options.compress)
                         : out;
+        if (out.empty()) {
+            std::filesystem::create_directories(target.parent_path());
+        }
+        // Existence (without --force) and writability are checked here, before the bake, and
+        // again by the commit, which never replaces a file that appeared during the bake.
+        StagedFiles staged(out.empty() || flags->force ? Replace::existing : Replace::never,
+                           inputs);
+        const std::filesystem::path temporary = staged.add(target, out.empty() ? "cache" : "--out");
         VdmBakeStats stats;
         const VdmCompressed table = bake_and_compress(scene, options, &stats);
-        std::filesystem::create_directories(
-            target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path());
-        write_vdm_file(target, table, scene.material.hash, /*overwrite=*/true);
+        write_vdm_file(temporary, table, scene.material.hash, /*overwrite=*/true);
+        staged.commit();
         std::printf(
             "vdm: %s, %d² texels x %d directions x %d curvatures, %lld rays in %.1f s "
             "(%.1f M rays/s), rank %d + %d, %.2f MB -> %s\n",

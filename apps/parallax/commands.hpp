@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/protected_inputs.hpp"
 #include "core/scene.hpp"
 
 namespace parallax::cli {
@@ -40,8 +41,9 @@ struct SceneFlags {
 
     void add_to(CLI::App& app, bool with_technique);
     SceneDescription describe() const;
-    // Input files named by these flags (so outputs can be checked not to overwrite them).
-    std::vector<std::string> input_files() const;
+    // Every file the scene is read from: the flags' and those named inside --scene FILE
+    // (`description` is describe()'s), so that no output overwrites one of them.
+    ProtectedInputs inputs(const SceneDescription& description) const;
 };
 
 Action add_render_command(CLI::App& app);
@@ -52,9 +54,9 @@ Action add_view_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_bake_command(CLI::App& app);
 
-// Throws parallax::Error when `output` is one of `inputs`, lacks the extension, or its folder
-// is missing; `flag` names the flag in the message.
+// Throws parallax::Error when `output` is one of `inputs`, lacks the extension, is a folder, or
+// its folder is missing; `flag` names the flag in the message.
 void check_output_path(const std::string& output, const std::string& extension,
-                       const std::string& flag, const std::vector<std::string>& inputs);
+                       const std::string& flag, const ProtectedInputs& inputs);
 
 }  // namespace parallax::cli

@@ -1,12 +1,13 @@
 // `parallax compare`: the evaluation sweep (src/eval/sweep.hpp) of techniques against the
 // ray-traced truth, written as results.csv, results.json and an HTML report (docs/compare.md).
-// The whole output is staged in a hidden folder beside --out-dir and renamed into place only
-// when complete, so a failed or interrupted run never leaves a half-written report.
+// The output is staged in a hidden folder inside --out-dir and committed only when complete,
+// and only the files an earlier compare wrote there are replaced or removed
+// (core/output_folder.hpp), so a failed run never leaves a half-written report and never
+// touches what the user keeps beside it.
 #include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <memory>
-#include <random>
 
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/output_folder.hpp"
 #include "core/parse.hpp"
 #include "eval/report.hpp"
 #include "eval/sweep.hpp"
@@ -145,18 +147,6 @@ SweepSpec describe(const CompareFlags& f) {
     return s;
 }
 
-// --out-dir as a folder path without a trailing separator ("out/" -> "out").
-fs::path target_folder(const std::string& text) {
-    fs::path target = fs::path(text).lexically_normal();
-    if (!target.has_filename()) {
-        target = target.parent_path();
-    }
-    if (target.empty() || target.filename() == "." || target.filename() == "..") {
-        throw Error("--out-dir: expected a folder name, got '" + text + "'");
-    }
-    return target;
-}
-
 bool is_compare_output(const fs::path& folder) {
     std::ifstream in(folder / "results.json");
     const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
@@ -164,84 +154,25 @@ bool is_compare_output(const fs::path& folder) {
            json.value("generator", "") == std::string(kCompareGenerator);
 }
 
-// A folder we may write over: missing, empty, or an earlier compare's output.
-void check_replaceable(const fs::path& target) {
+// What a compare that kept no list of its files wrote (it replaced the whole folder): the two
+// results files and everything under report/. Taken as compare's own, so that rerunning over
+// such an output (./run's out/) replaces it as it always did.
+std::vector<fs::path> files_of_an_unlisted_compare(const fs::path& folder) {
+    if (!is_compare_output(folder)) {
+        return {};
+    }
+    std::vector<fs::path> files = {"results.csv", "results.json"};
     std::error_code error;
-    if (!fs::exists(target, error)) {
-        return;
-    }
-    if (!fs::is_directory(target, error) ||
-        (!fs::is_empty(target, error) && !is_compare_output(target))) {
-        throw Error("--out-dir: '" + target.string() +
-                    "' exists and is not a parallax compare output");
-    }
-}
-
-fs::path hidden_sibling(const fs::path& target, const char* role) {
-    std::random_device device;
-    return target.parent_path() /
-           fmt::format(".{}.{}-{:08x}", target.filename().string(), role, device());
-}
-
-// The hidden folder the report is written into; removed on destruction unless committed.
-class StagingFolder {
-  public:
-    explicit StagingFolder(const fs::path& target) : target_(target) {
-        const fs::path parent = target.parent_path().empty() ? "." : target.parent_path();
-        std::error_code error;
-        if (!fs::is_directory(parent, error)) {
-            throw Error("--out-dir: parent folder '" + parent.string() + "' does not exist");
-        }
-        check_replaceable(target);
-        path_ = hidden_sibling(target, "staging");
-        if (!fs::create_directory(path_, error)) {
-            throw Error("--out-dir: cannot create a folder in '" + parent.string() +
-                        "': " + (error ? error.message() : "it already exists"));
-        }
-    }
-    ~StagingFolder() {
-        if (!path_.empty()) {
-            std::error_code ignored;
-            fs::remove_all(path_, ignored);
-        }
-    }
-    StagingFolder(const StagingFolder&) = delete;
-    StagingFolder& operator=(const StagingFolder&) = delete;
-
-    const fs::path& path() const { return path_; }
-
-    // Moves the staged output to --out-dir, replacing what check_replaceable allowed.
-    void commit() {
-        check_replaceable(target_);
-        std::error_code error;
-        fs::path old;
-        if (fs::exists(target_, error)) {
-            old = hidden_sibling(target_, "old");
-            fs::rename(target_, old, error);
-            if (error) {
-                throw Error("--out-dir: cannot replace '" + target_.string() +
-                            "': " + error.message());
+    if (fs::is_directory(folder / "report", error)) {
+        for (const fs::directory_entry& entry :
+             fs::recursive_directory_iterator(folder / "report", error)) {
+            if (entry.is_regular_file()) {
+                files.push_back("report" / entry.path().lexically_relative(folder / "report"));
             }
         }
-        fs::rename(path_, target_, error);
-        if (error) {
-            std::error_code ignored;
-            if (!old.empty()) {
-                fs::rename(old, target_, ignored);
-            }
-            throw Error("--out-dir: cannot move the report to '" + target_.string() +
-                        "': " + error.message());
-        }
-        path_.clear();
-        if (!old.empty()) {
-            fs::remove_all(old, error);
-        }
     }
-
-  private:
-    fs::path target_;
-    fs::path path_;
-};
+    return files;
+}
 
 std::string joined(const std::vector<std::string>& items) {
     return fmt::format("{}", fmt::join(items, ","));
@@ -322,19 +253,23 @@ Action add_compare_command(CLI::App& app) {
             defaults([](const SweepSpec& s) { return std::to_string(s.animation_frames); })));
     add(compare
             ->add_option("--out-dir", flags->out_dir,
-                         "Output folder: created, or replaced if it holds an earlier "
-                         "compare's output")
+                         "Output folder (created if missing); only files an earlier compare "
+                         "wrote there are replaced or removed")
             ->capture_default_str());
     add_backend_flag(*compare, flags->backend);
     return [flags] {
         const SweepSpec spec = describe(*flags);
-        const fs::path target = target_folder(flags->out_dir);
-        StagingFolder staging(target);
+        OutputFolder folder(flags->out_dir, "compare", "--out-dir");
+        folder.adopt_unlisted(files_of_an_unlisted_compare(flags->out_dir));
+        // The names known now are checked now, not after the sweep; every one at the commit.
+        for (const char* file : {"results.csv", "results.json", "report/index.html"}) {
+            folder.check_free(file);
+        }
         // A self-overwriting progress line only makes sense on a terminal, not in a log file.
         const SweepResult result =
-            run_sweep(spec, staging.path() / "report", isatty(fileno(stderr)) ? stderr : nullptr);
-        write_report(staging.path(), spec, result);
-        staging.commit();
+            run_sweep(spec, folder.staging() / "report", isatty(fileno(stderr)) ? stderr : nullptr);
+        write_report(folder.staging(), spec, result);
+        folder.commit();
 
         const std::vector<VariantSummary> summary = summarize(result.rows);
         std::printf("best by mean uv error (of %zu variants, %zu frames on %s, %.1f s):\n",
@@ -345,7 +280,8 @@ Action add_compare_command(CLI::App& app) {
             std::printf("  %zu. %-26s %8.3f texels  %7.1f fetches/pixel\n", i + 1,
                         variant_name(v.technique, v.parameter).c_str(), v.uv_mean, v.mean_fetches);
         }
-        std::printf("wrote %s\n", (target / "report" / "index.html").string().c_str());
+        std::printf("wrote %s\n",
+                    (fs::path(flags->out_dir) / "report" / "index.html").string().c_str());
     };
 }
 

@@ -2,7 +2,6 @@
 // PNG + EXR + sidecar each, and an index.html that shows them side by side with their cost.
 // The README's main job runs it on the built-in default material.
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/html.hpp"
 #include "core/image_io.hpp"
+#include "core/output_folder.hpp"
 #include "cpu/frame_io.hpp"
 #include "frame_renderer.hpp"
 
@@ -68,6 +68,17 @@ std::string gallery_html(const Scene& scene, const std::vector<GalleryEntry>& en
     return h.str();
 }
 
+// Every file the gallery writes, relative to --out-dir, to check them before rendering.
+std::vector<std::string> gallery_files(const std::vector<const TechniqueInfo*>& techniques) {
+    std::vector<std::string> files = {"index.html", "gallery.png"};
+    for (const TechniqueInfo* t : techniques) {
+        for (const char* extension : {".png", ".exr", ".json"}) {
+            files.push_back(std::string(t->name) + extension);
+        }
+    }
+    return files;
+}
+
 }  // namespace
 
 Action add_gallery_command(CLI::App& app) {
@@ -77,7 +88,11 @@ Action add_gallery_command(CLI::App& app) {
         "Render one scene with every technique into a folder, with an index.html "
         "that shows them side by side");
     flags->scene.add_to(*gallery, false);
-    gallery->add_option("--out-dir", flags->out_dir, "Folder to write into (created if missing)")
+    gallery
+        ->add_option(
+            "--out-dir", flags->out_dir,
+            "Folder to write into (created if missing); only files an earlier gallery wrote there "
+            "are replaced or removed")
         ->capture_default_str();
     gallery->add_option("--techniques", flags->techniques, "Techniques to render (default: all)")
         ->delimiter(',');
@@ -93,13 +108,13 @@ Action add_gallery_command(CLI::App& app) {
                 chosen.push_back(&technique_info(technique_from_name(name)));
             }
         }
-        const std::filesystem::path dir(flags->out_dir);
-        const std::filesystem::path parent = dir.parent_path().empty() ? "." : dir.parent_path();
-        if (!std::filesystem::is_directory(parent)) {
-            throw Error("--out-dir: parent folder '" + parent.string() + "' does not exist");
+        // Checked before any rendering: the folder, every file name in it, the inputs.
+        OutputFolder folder(flags->out_dir, "gallery", "--out-dir",
+                            flags->scene.inputs(description));
+        const std::vector<std::string> files = gallery_files(chosen);
+        for (const std::string& file : files) {
+            folder.check_free(file);
         }
-        std::filesystem::create_directories(dir);
-        const std::vector<std::string> inputs = flags->scene.input_files();
 
         Scene scene = build_scene(description);
         VdmSourceOptions vdm;
@@ -112,16 +127,14 @@ Action add_gallery_command(CLI::App& app) {
             std::fflush(stderr);
             scene.description.technique = t.id;
             const std::string stem = t.name;
-            FrameOutputs outputs{dir / (stem + ".png"), dir / (stem + ".exr"),
-                                 dir / (stem + ".json")};
-            for (const auto& path : {outputs.color, outputs.aov, outputs.sidecar}) {
-                check_output_path(path.string(), path.extension().string(), "--out-dir", inputs);
-            }
             renderer.attach_table(scene);
             const Frame frame = renderer.render(scene);
-            write_frame(scene, frame, outputs);
-            entries.push_back(
-                {&t, outputs.color.filename().string(), frame.stats, color_for_display(frame)});
+            const FrameOutputs names{stem + ".png", stem + ".exr", stem + ".json"};
+            folder.write(names.color, [&](const auto& path) { save_frame_color(path, frame); });
+            folder.write(names.aov, [&](const auto& path) { save_frame_aovs(path, frame); });
+            folder.write(names.sidecar,
+                         [&](const auto& path) { save_frame_sidecar(path, scene, frame, names); });
+            entries.push_back({&t, stem + ".png", frame.stats, color_for_display(frame)});
         }
         std::fprintf(stderr, "\r%-40s\r", "");
         std::vector<ContactSheetTile> tiles;
@@ -131,19 +144,20 @@ Action add_gallery_command(CLI::App& app) {
                           e.stats.mean_fetches);
             tiles.push_back({&e.display, caption});
         }
-        const std::filesystem::path sheet = dir / "gallery.png";
-        check_output_path(sheet.string(), ".png", "--out-dir", inputs);
-        save_png(sheet, contact_sheet(tiles, std::min<int>(4, int(tiles.size()))), 8);
-        const std::string html = gallery_html(scene, entries);
-        const std::filesystem::path index = dir / "index.html";
-        write_file_atomically(index, [&](const std::filesystem::path& temporary) {
-            std::ofstream(temporary) << html;
+        folder.write("gallery.png", [&](const auto& path) {
+            save_png(path, contact_sheet(tiles, std::min<int>(4, int(tiles.size()))), 8);
         });
+        folder.write("index.html", [&](const auto& path) {
+            write_text_atomically(path, gallery_html(scene, entries));
+        });
+        folder.commit();
         for (const GalleryEntry& e : entries) {
             std::printf("%-18s %7.1f fetches/pixel  %6.0f ms\n", e.technique->name,
                         e.stats.mean_fetches, e.stats.wall_seconds * 1000.0);
         }
-        std::printf("wrote %s and %s\n", index.string().c_str(), sheet.string().c_str());
+        const std::filesystem::path out(flags->out_dir);
+        std::printf("wrote %s and %s\n", (out / "index.html").string().c_str(),
+                    (out / "gallery.png").string().c_str());
     };
 }
 

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/staged_files.hpp"
 #include "cpu/frame_io.hpp"
 #include "frame_renderer.hpp"
 
@@ -46,7 +47,7 @@ Action add_render_command(CLI::App& app) {
         ->capture_default_str();
     return [flags] {
         const SceneDescription description = flags->scene.describe();
-        const std::vector<std::string> inputs = flags->scene.input_files();
+        const ProtectedInputs inputs = flags->scene.inputs(description);
         FrameOutputs outputs;
         outputs.color = flags->out;
         check_output_path(flags->out, ".png", "--out", inputs);
@@ -62,13 +63,18 @@ Action add_render_command(CLI::App& app) {
             throw Error("--truth-density: expected a number in [1, 8], got " +
                         std::to_string(flags->truth_density));
         }
+        // The three files are one set, staged before the work so that an unwritable folder
+        // fails first, and committed together: a failure keeps the previous frame's set whole.
+        StagedFiles staged(Replace::existing, inputs);
+        const FrameOutputs temporaries = stage_frame(staged, outputs);
         Scene scene = build_scene(description);
         VdmSourceOptions vdm;
         vdm.table_file = flags->scene.vdm_table;
         FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density}, vdm);
         renderer.attach_table(scene);
         const Frame frame = renderer.render(scene);
-        write_frame(scene, frame, outputs);
+        write_staged_frame(staged, temporaries, scene, frame, outputs);
+        staged.commit();
         if (!flags->quiet) {
             std::printf("%s: %s on %s, %dx%d, %s, %.1f fetches/pixel (max %d), %.3f s -> %s\n",
                         technique_info(description.technique).name, scene.material.name.c_str(),

@@ -2,7 +2,6 @@
 #include <filesystem>
 
 #include "commands.hpp"
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
 #include "core/parse.hpp"
@@ -174,19 +173,17 @@ SceneDescription SceneFlags::describe() const {
     return s;
 }
 
-std::vector<std::string> SceneFlags::input_files() const {
-    std::vector<std::string> files;
-    for (const std::string& f :
-         {scene_file, is_builtin_material(material) ? std::string() : material, height_map,
-          vdm_table}) {
-        if (!f.empty())
-            files.push_back(f);
-    }
-    return files;
+ProtectedInputs SceneFlags::inputs(const SceneDescription& description) const {
+    ProtectedInputs inputs;
+    inputs.add(scene_file);
+    inputs.add(description.material.albedo);
+    inputs.add(description.material.height);
+    inputs.add(vdm_table);
+    return inputs;
 }
 
 void check_output_path(const std::string& output, const std::string& extension,
-                       const std::string& flag, const std::vector<std::string>& inputs) {
+                       const std::string& flag, const ProtectedInputs& inputs) {
     const std::filesystem::path path(output);
     if (path.extension() != extension) {
         throw Error(flag + ": expected a " + extension + " file name, got '" + output + "'");
@@ -195,12 +192,10 @@ void check_output_path(const std::string& output, const std::string& extension,
     if (!std::filesystem::is_directory(folder)) {
         throw Error(flag + ": output folder '" + folder.string() + "' does not exist");
     }
-    for (const std::string& input : inputs) {
-        if (same_file(path, input)) {
-            throw Error(flag + ": '" + output +
-                        "' is an input file; parallax never overwrites its inputs");
-        }
+    if (std::filesystem::is_directory(path)) {
+        throw Error(flag + ": '" + output + "' is a folder; expected a file name");
     }
+    inputs.check(path, flag);
 }
 
 }  // namespace parallax::cli

@@ -68,7 +68,8 @@ void run_viewer(const ViewFlags& flags) {
     check_shader_technique(description.technique);
     const auto [width, height] = parse_window_size(flags.window);
     if (!flags.screenshot.empty()) {
-        check_output_path(flags.screenshot, ".png", "--screenshot", flags.scene.input_files());
+        check_output_path(flags.screenshot, ".png", "--screenshot",
+                          flags.scene.inputs(description));
     }
     ViewSettings settings = initial_view_settings(description);
     Scene scene = build_scene(settings.scene);  // input errors before a window opens

@@ -1,5 +1,8 @@
 #include "core/atomic_file.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <random>
 #include <system_error>
 
@@ -8,10 +11,7 @@
 #include "core/error.hpp"
 
 namespace parallax {
-namespace {
 
-// ".name.<random>.tmp.ext": hidden (leading dot), unlikely to collide with a concurrent writer
-// (64 random bits), and still ending in the target's extension.
 std::filesystem::path temporary_path_for(const std::filesystem::path& target) {
     std::random_device device;
     std::uniform_int_distribution<unsigned long long> bits;
@@ -19,8 +19,6 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& target) {
     return target.parent_path() / fmt::format(".{}.{:016x}.tmp{}", target.stem().string(), random,
                                               target.extension().string());
 }
-
-}  // namespace
 
 void write_file_atomically(
     const std::filesystem::path& target,
@@ -45,10 +43,16 @@ void write_file_atomically(
     }
 }
 
-bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
-    std::error_code error;
-    const bool same = std::filesystem::equivalent(a, b, error);
-    return !error && same;
+void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
+    write_file_atomically(target, [&](const std::filesystem::path& temporary) {
+        std::ofstream out(temporary, std::ios::binary);
+        out << text;
+        out.close();  // flushes: a full disk shows here
+        if (!out) {
+            throw Error("cannot write output file '" + target.string() +
+                        "': " + std::strerror(errno));
+        }
+    });
 }
 
 }  // namespace parallax

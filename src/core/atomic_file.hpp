@@ -6,8 +6,14 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace parallax {
+
+// A fresh temporary name beside `target`: ".name.<random>.tmp.ext", hidden (leading dot),
+// unlikely to collide with a concurrent writer (64 random bits), on the same file system as
+// `target` (so a rename onto it is atomic) and still ending in the target's extension.
+std::filesystem::path temporary_path_for(const std::filesystem::path& target);
 
 // Checks that the target's folder exists (throws parallax::Error naming both otherwise), calls
 // `write` with a temporary path in that folder, then renames the temporary over `target`.
@@ -18,8 +24,8 @@ void write_file_atomically(
     const std::filesystem::path& target,
     const std::function<void(const std::filesystem::path& temporary)>& write);
 
-// True when both paths exist and name the same file (after links), e.g. an output that would
-// overwrite an input. Never throws: an unreadable or missing path is "not the same".
-bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+// write_file_atomically of `text`, checking that every byte reached the file (a full disk
+// fails here, rather than leaving an empty or cut file that looks written).
+void write_text_atomically(const std::filesystem::path& target, const std::string& text);
 
 }  // namespace parallax

@@ -1,7 +1,5 @@
 #include "cpu/frame_io.hpp"
 
-#include <fstream>
-
 #include "bake/vdm_textures.hpp"
 #include "core/atomic_file.hpp"
 #include "core/color.hpp"
@@ -95,39 +93,46 @@ ImageF color_for_display(const Frame& frame) {
     return out;
 }
 
-void write_frame(const Scene& scene, const Frame& frame, const FrameOutputs& outputs) {
-    // Each file appears whole or not at all; should a later one fail, the earlier ones of this
-    // frame are removed again, so a failed write never leaves a partial set either.
-    std::vector<std::filesystem::path> written;
-    try {
-        save_png(outputs.color, color_for_display(frame), 8);
-        written.push_back(outputs.color);
-        if (!outputs.aov.empty()) {
-            save_exr(outputs.aov, frame.width, frame.height,
-                     {{"u", frame.u},
-                      {"v", frame.v},
-                      {"depth", frame.depth},
-                      {"mask", frame.mask},
-                      {"fetches", frame.fetches},
-                      {"shadow", frame.shadow}});
-            written.push_back(outputs.aov);
-        }
-        if (!outputs.sidecar.empty()) {
-            const std::string text = frame_sidecar(scene, frame, outputs).dump(2) + "\n";
-            write_file_atomically(outputs.sidecar, [&](const std::filesystem::path& temporary) {
-                std::ofstream out(temporary);
-                out << text;
-                if (!out) {
-                    throw Error("cannot write sidecar '" + outputs.sidecar.string() + "'");
-                }
-            });
-        }
-    } catch (...) {
-        for (const std::filesystem::path& path : written) {
-            std::error_code ignored;
-            std::filesystem::remove(path, ignored);
-        }
-        throw;
+void save_frame_color(const std::filesystem::path& path, const Frame& frame) {
+    save_png(path, color_for_display(frame), 8);
+}
+
+void save_frame_aovs(const std::filesystem::path& path, const Frame& frame) {
+    save_exr(path, frame.width, frame.height,
+             {{"u", frame.u},
+              {"v", frame.v},
+              {"depth", frame.depth},
+              {"mask", frame.mask},
+              {"fetches", frame.fetches},
+              {"shadow", frame.shadow}});
+}
+
+void save_frame_sidecar(const std::filesystem::path& path, const Scene& scene, const Frame& frame,
+                        const FrameOutputs& names) {
+    write_text_atomically(path, frame_sidecar(scene, frame, names).dump(2) + "\n");
+}
+
+FrameOutputs stage_frame(StagedFiles& staged, const FrameOutputs& outputs) {
+    FrameOutputs temporaries;
+    temporaries.color = staged.add(outputs.color, "--out");
+    if (!outputs.aov.empty()) {
+        temporaries.aov = staged.add(outputs.aov, "--aov");
+    }
+    if (!outputs.sidecar.empty()) {
+        temporaries.sidecar = staged.add(outputs.sidecar, "--out (sidecar)");
+    }
+    return temporaries;
+}
+
+void write_staged_frame(StagedFiles& staged, const FrameOutputs& temporaries, const Scene& scene,
+                        const Frame& frame, const FrameOutputs& names) {
+    staged.write(temporaries.color, [&](const auto& path) { save_frame_color(path, frame); });
+    if (!temporaries.aov.empty()) {
+        staged.write(temporaries.aov, [&](const auto& path) { save_frame_aovs(path, frame); });
+    }
+    if (!temporaries.sidecar.empty()) {
+        staged.write(temporaries.sidecar,
+                     [&](const auto& path) { save_frame_sidecar(path, scene, frame, names); });
     }
 }
 

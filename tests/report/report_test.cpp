@@ -1,6 +1,7 @@
 // `parallax compare` end to end on a tiny sweep: the files it writes, a report page whose every
-// link resolves and that headless Chromium renders without console errors, and bad input that
-// fails with a one-line error naming the flag and leaves no output or staging folder behind.
+// link resolves and that headless Chromium renders without console errors, bad input that
+// fails with a one-line error naming the flag and leaves no output or staging folder behind,
+// and an --out-dir shared with other files (kept).
 // Plus the report's building blocks: the heat map's fixed colour scale and the WebP writer's
 // input checks.
 #include <algorithm>
@@ -216,14 +217,14 @@ TEST_F(CompareReport, RendersInHeadlessChromiumWithoutErrors) {
     EXPECT_GT(squares / pixels - mean * mean, 1e-3) << "the screenshot looks blank";
 }
 
-TEST(CompareOutDir, RerunReplacesAnEarlierReport) {
+TEST(CompareOutDir, RerunReplacesItsOwnFilesAndKeepsTheUsers) {
     TempDir dir;
     ASSERT_EQ(run_cli(compare_command(dir / "cmp")).exit_code, 0);
-    const fs::path stale = dir / "cmp" / "report" / "images" / "stale.png";
-    std::ofstream(stale) << "from an earlier run";
+    const fs::path mine = dir / "cmp" / "report" / "images" / "mine.png";
+    std::ofstream(mine) << "the user's";
     const CliResult again = run_cli(compare_command(dir / "cmp", {{"--animation-frames", "0"}}));
     ASSERT_EQ(again.exit_code, 0) << again.err;
-    EXPECT_FALSE(fs::exists(stale)) << "the old report was merged into, not replaced";
+    EXPECT_EQ(read_text(mine), "the user's") << "a file compare did not write was removed";
     EXPECT_FALSE(fs::exists(dir / "cmp" / "report" / "anim")) << "old animations survived";
     EXPECT_TRUE(fs::exists(dir / "cmp" / "report" / "index.html"));
     std::vector<std::string> names;
@@ -293,13 +294,14 @@ TEST_F(CompareBadInput, MissingParentOfOutDir) {
     EXPECT_TRUE(left_behind().empty());
 }
 
-TEST_F(CompareBadInput, ExistingFolderThatIsNotACompareOutput) {
+TEST(CompareOutDir, AFolderWithOtherFilesIsWrittenIntoAndTheyAreKept) {
+    TempDir dir;
     fs::create_directory(dir / "cmp");
     std::ofstream(dir / "cmp" / "notes.txt") << "precious";
-    const std::string err = fail({}, "--out-dir");
-    EXPECT_NE(err.find("not a parallax compare output"), std::string::npos) << err;
-    EXPECT_EQ(left_behind(), std::vector<std::string>{"cmp"}) << "a staging folder was left";
+    const CliResult r = run_cli(compare_command(dir / "cmp", {{"--animation-frames", "0"}}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(read_text(dir / "cmp" / "notes.txt"), "precious");
+    EXPECT_TRUE(fs::exists(dir / "cmp" / "results.csv"));
 }
 
 TEST_F(CompareBadInput, GoodInputSucceeds) {

@@ -106,22 +106,11 @@ TEST(AtomicFile, MissingFolderIsAnErrorNamingFolderAndFile) {
     EXPECT_TRUE(folder_entries(dir.path()).empty());
 }
 
-TEST(SameFile, SameFileUnderDifferentSpellings) {
+TEST(AtomicFile, WriteTextWritesEveryByte) {
     testing::TempDir dir;
-    write_text(dir / "a.png", "a");
-    EXPECT_TRUE(same_file(dir / "a.png", dir / "a.png"));
-    EXPECT_TRUE(same_file(dir / "a.png", dir.path() / "." / "a.png"));
-    fs::create_symlink(dir / "a.png", dir / "link.png");
-    EXPECT_TRUE(same_file(dir / "link.png", dir / "a.png"));
-}
-
-TEST(SameFile, DifferentOrMissingFilesAreNotTheSame) {
-    testing::TempDir dir;
-    write_text(dir / "a.png", "a");
-    write_text(dir / "b.png", "a");
-    EXPECT_FALSE(same_file(dir / "a.png", dir / "b.png"));
-    EXPECT_FALSE(same_file(dir / "a.png", dir / "missing.png"));
-    EXPECT_FALSE(same_file(dir / "missing.png", dir / "missing.png"));
+    write_text_atomically(dir / "index.html", "<p>hello</p>\n");
+    EXPECT_EQ(read_text(dir / "index.html"), "<p>hello</p>\n");
+    EXPECT_EQ(folder_entries(dir.path()).size(), 1u);
 }
 
 }  // namespace
