@@ -100,7 +100,7 @@ class SceneInputs : public ::testing::Test {
         const std::string before = read_text(input);
         const CliResult r = run_cli("render --scene " + scene.string() + " " + output_flags);
         expect_one_line_naming(r, "input");
-        EXPECT_EQ(read_text(input), before) << input;
+        EXPECT_TRUE(read_text(input) == before) << input << " was overwritten";
     }
 };
 
