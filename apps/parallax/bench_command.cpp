@@ -175,16 +175,16 @@ Action add_bench_command(CLI::App& app) {
         if (flags->reference_pom && !gpu) {
             throw Error("--reference-pom: needs --backend gpu (the reference shader is GLSL only)");
         }
-        std::printf("# %s, %s, median of %d frames, ms per frame (%s)\n",
+        SceneDescription description = flags->scene.describe();
+        std::printf("# %s, %s, height LOD %s, median of %d frames, ms per frame (%s)\n",
                     gpu ? ("gpu (" + gpu_renderer->renderer() + ")").c_str() : "cpu",
-                    flags->scene.material.c_str(), flags->frames,
-                    gpu ? "the draw: GPU timer / wall" : "wall time");
+                    flags->scene.material.c_str(), height_lod_info(description.height_lod).name,
+                    flags->frames, gpu ? "the draw: GPU timer / wall" : "wall time");
         std::printf("%-18s", "technique");
         for (const auto& [w, h] : sizes) {
             std::printf(" %20s", (std::to_string(w) + "x" + std::to_string(h)).c_str());
         }
         std::printf("\n");
-        SceneDescription description = flags->scene.describe();
         std::shared_ptr<const VdmTextures> vdm_table;  // vdm's, loaded or baked before timing
         for (const TechniqueInfo& t : chosen) {
             std::printf("%-18s", t.name);

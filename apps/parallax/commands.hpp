@@ -33,6 +33,7 @@ struct SceneFlags {
     int min_layers = 8;
     int max_layers = 32;
     int iterations = 4;
+    std::string height_lod = height_lod_info(kDefaultHeightLod).name;
     std::string shadows;    // --shadows [METHOD]: "" or "own", "vdm", "rays"
     std::string vdm_table;  // --vdm-table FILE (not part of the description: where vdm's data is)
 

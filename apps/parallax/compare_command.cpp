@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 struct CompareFlags {
     bool quick = false;
-    std::string techniques, materials, meshes, elevations, layers, iterations, size;
+    std::string techniques, materials, meshes, elevations, layers, iterations, height_lods, size;
     int material_size = 0;
     float depth_scale = 0.0f;
     float yaw = 0.0f;
@@ -95,6 +95,14 @@ std::vector<Technique> parse_techniques(const std::string& text) {
     return techniques;  // validate() rejects truth with its own message
 }
 
+std::vector<HeightLod> parse_height_lods(const std::string& text) {
+    std::vector<HeightLod> policies;
+    for (const std::string& name : split_list(text, "--height-lods")) {
+        policies.push_back(height_lod_from_name(name, "--height-lods"));
+    }
+    return policies;  // validate() reports an empty or repeated list
+}
+
 // --backend, checked in the words of render's (FrameRenderer). Neither preset sets it.
 SweepBackend parse_backend(const std::string& text) {
     if (text == "cpu") {
@@ -128,6 +136,8 @@ SweepSpec describe(const CompareFlags& f) {
         s.layers = parse_ints(f.layers, "--layers");
     if (f.has("--iterations"))
         s.iterations = parse_ints(f.iterations, "--iterations");
+    if (f.has("--height-lods"))
+        s.height_lods = parse_height_lods(f.height_lods);
     if (f.has("--size"))
         std::tie(s.width, s.height) = parse_size(f.size);
     if (f.has("--material-size"))
@@ -296,6 +306,16 @@ Action add_compare_command(CLI::App& app) {
                             "parallax-slope: iteration counts" + defaults([&](const SweepSpec& s) {
                                 return numbers(s.iterations);
                             })));
+    add(compare->add_option("--height-lods", flags->height_lods,
+                            "Height LOD policies (" + height_lod_names() +
+                                "): each technique with height fetches runs once per policy" +
+                                defaults([](const SweepSpec& s) {
+                                    std::vector<std::string> names;
+                                    for (const HeightLod h : s.height_lods) {
+                                        names.push_back(height_lod_info(h).name);
+                                    }
+                                    return joined(names);
+                                })));
     add(compare->add_option("--size", flags->size, "Image size WxH" + defaults([](auto s) {
                                                        return fmt::format("{}x{}", s.width,
                                                                           s.height);

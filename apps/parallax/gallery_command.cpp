@@ -48,7 +48,8 @@ std::string gallery_html(const Scene& scene, const std::vector<GalleryEntry>& en
       << " on " << html_escape(scene.mesh.name) << ", " << d.width << "&times;" << d.height
       << ", camera yaw " << d.camera.yaw_deg << "&deg; pitch " << d.camera.pitch_deg
       << "&deg; distance " << d.camera.distance << ", depth scale " << d.depth_scale
-      << " uv, layers " << d.min_layers << "&ndash;" << d.max_layers
+      << " uv, layers " << d.min_layers << "&ndash;" << d.max_layers << ", height LOD "
+      << height_lod_info(d.height_lod).name
       << ". Every image comes with an AOV EXR and a JSON sidecar of the same name.</p>\n"
       << "<p>All in one picture: <a href=\"gallery.png\">gallery.png</a>.</p>\n"
       << "<div class=\"grid\">\n";

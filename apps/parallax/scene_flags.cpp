@@ -64,6 +64,11 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
             ->capture_default_str());
     add(app.add_option("--iterations", iterations, "parallax-slope: tangent-plane iterations")
             ->capture_default_str());
+    add(app.add_option("--height-lod", height_lod,
+                       "Mip level of the techniques' height fetches (shading keeps the footprint's "
+                       "level): " +
+                           height_lod_names())
+            ->capture_default_str());
     add(app.add_option("--shadows", shadows,
                        "Self-shadowing in the colour by the technique's own method: vdm (its "
                        "table test, --technique vdm) or rays (truth's shadow rays); without a "
@@ -166,6 +171,8 @@ SceneDescription SceneFlags::describe() const {
         s.min_layers = s.max_layers = layers;
     if (has("--iterations"))
         s.iterations = iterations;
+    if (has("--height-lod"))
+        s.height_lod = height_lod_from_name(height_lod, "--height-lod");
     if (has("--shadows")) {
         s.shadows = true;
         check_shadow_method(shadows, s.technique);

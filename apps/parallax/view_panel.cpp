@@ -55,6 +55,21 @@ void technique_picker(Technique& technique) {
     }
 }
 
+// The level of the techniques' height fetches (shading keeps the footprint's).
+void height_lod_picker(HeightLod& policy) {
+    if (ImGui::BeginCombo("height LOD", height_lod_info(policy).name)) {
+        for (const HeightLodInfo& h : all_height_lods()) {
+            if (ImGui::Selectable(h.name, h.id == policy)) {
+                policy = h.id;
+            }
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s", h.description);
+            }
+        }
+        ImGui::EndCombo();
+    }
+}
+
 // Layer counts keep min <= max (validate()), whichever slider moves.
 void parameter_sliders(SceneDescription& s) {
     ImGui::SliderFloat("depth scale", &s.depth_scale, 0.0f, kMaxDepthScaleSlider, "%.3f uv",
@@ -137,6 +152,7 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
     ImGui::PushItemWidth(kItemWidth);
     technique_picker(s.technique);
     parameter_sliders(s);
+    height_lod_picker(s.height_lod);
     light_sliders(settings);
 
     const std::vector<std::string> meshes = mesh_names();

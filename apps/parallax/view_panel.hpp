@@ -1,5 +1,6 @@
-// The viewer's panel (Dear ImGui): what it edits (the scene's technique, parameters, light,
-// mesh and material, and the debug view) and what it reports (GL renderer, GPU time).
+// The viewer's panel (Dear ImGui): what it edits (the scene's technique, parameters, height
+// level of detail, light, mesh and material, and the debug view) and what it reports (GL
+// renderer, GPU time).
 #pragma once
 
 #include <string>

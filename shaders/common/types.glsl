@@ -6,9 +6,19 @@
 // in uv units. The coarse surface is the top of the shell (height D = 1); D = 0 lies
 // depth_scale below it. view_ts is the unit vector from the surface point towards the eye.
 
+// How the level of the techniques' height fetches is chosen (docs/conventions.md, "Level of
+// detail"; pixel_height_lod in footprint.glsl). src/core/height_lod.cpp's table gives each its
+// CLI name and documentation line.
+const int HEIGHT_LOD_LEVEL0 = 0;  // always level 0: the field the truth traces
+const int HEIGHT_LOD_MINOR = 1;   // the minor axis of the footprint ellipse
+const int HEIGHT_LOD_STEP = 2;    // no search step longer than a texel of the level it reads
+const int HEIGHT_LOD_MAJOR = 3;   // the footprint's longer axis: shading's level
+
 struct TechniqueParams {
-    float depth_scale;  // shell depth, uv units
-    float lod;          // mip level of every fetch, from the base pixel's uv footprint
+    float depth_scale;      // shell depth, uv units
+    float lod;              // shading's mip level: the base pixel's footprint (footprint_lod)
+    float height_lod;       // mip level of every height fetch of the technique, set per pixel
+    int height_lod_policy;  // HEIGHT_LOD_*: how the renderers choose height_lod
     int min_layers;     // steep, pom: layers when looking straight down
     int max_layers;     // steep, pom: layers at grazing angles
     int iterations;     // parallax-slope: tangent-plane iterations

@@ -3,6 +3,8 @@
 // TECHNIQUE_FUNCTION (defined by the host, src/gpu/gpu_renderer.cpp) and the shared shading.
 // With TECHNIQUE_VDM defined it calls trace_vdm with the table's textures instead, discards
 // where the view ray misses the surface, and runs VDM's shadow test when u_vdm_shadows is set.
+// TECHNIQUE_LAYERED (from the registry's height_search) says the technique marches in layers,
+// which the `step` height level of detail divides the ray by.
 layout(binding = 0) uniform sampler2D u_material;
 #ifdef TECHNIQUE_VDM
 layout(binding = 1) uniform sampler2DArray u_vdm_weights;
@@ -13,7 +15,7 @@ uniform bool u_vdm_shadows;
 #endif
 
 uniform vec3 u_eye;
-uniform TechniqueParams u_params;  // lod is set per fragment
+uniform TechniqueParams u_params;  // lod and height_lod are set per fragment
 uniform ShadingInputs u_shading;   // view_ts, light_ts and light_radiance are set per fragment
 uniform LightParams u_light;
 
@@ -43,8 +45,15 @@ void main() {
     to_eye /= eye_distance;
     vec3 view_ts = vec3(dot(to_eye, t), dot(to_eye, b), dot(to_eye, n));
 
+    // Both levels once per pixel, before the search (docs/conventions.md, "Level of detail").
     TechniqueParams p = u_params;
-    p.lod = footprint_lod(vec2(textureSize(u_material, 0)), duv_dx, duv_dy);
+    vec2 texture_size = vec2(textureSize(u_material, 0));
+    p.lod = footprint_lod(texture_size, duv_dx, duv_dy);
+#ifdef TECHNIQUE_LAYERED
+    p.height_lod = pixel_height_lod(texture_size, duv_dx, duv_dy, view_ts, p, true);
+#else
+    p.height_lod = pixel_height_lod(texture_size, duv_dx, duv_dy, view_ts, p, false);
+#endif
 #ifdef TECHNIQUE_VDM
     TraceResult hit = trace_vdm(u_vdm_weights, u_vdm_functions, u_vdm_silhouette, v_uv, view_ts,
                                 v_shape, p, u_vdm);

@@ -7,6 +7,6 @@
 TraceResult trace_parallax(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
-    float d = height_at(material, uv, p.lod, fetches);
+    float d = height_at(material, uv, p.height_lod, fetches);
     return trace_result(uv + full_depth_offset(v, p.depth_scale) * (1.0f - d), d, fetches);
 }

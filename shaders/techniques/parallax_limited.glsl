@@ -5,6 +5,6 @@
 TraceResult trace_parallax_limited(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
-    float d = height_at(material, uv, p.lod, fetches);
+    float d = height_at(material, uv, p.height_lod, fetches);
     return trace_result(uv - vec2(v.x, v.y) * (1.0f - d) * p.depth_scale, d, fetches);
 }

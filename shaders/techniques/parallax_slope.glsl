@@ -14,19 +14,19 @@ TraceResult trace_parallax_slope(sampler2D material, vec2 uv, vec3 view_ts, Tech
     float s = p.depth_scale;
     int iterations = clamp(p.iterations, 1, MAX_SLOPE_ITERATIONS);
     vec2 uv_i = uv;
-    float d_i = height_at(material, uv_i, p.lod, fetches);
+    float d_i = height_at(material, uv_i, p.height_lod, fetches);
     float ray_height = 1.0f;  // the ray's own height at uv_i: the seen point lies on the ray
     for (int i = 0; i < MAX_SLOPE_ITERATIONS; ++i) {
         if (i >= iterations) {
             break;
         }
-        vec3 n = vec3(-s * height_gradient(material, uv_i, p.lod, fetches), 1.0f);
+        vec3 n = vec3(-s * height_gradient(material, uv_i, p.height_lod, fetches), 1.0f);
         float n_dot_v = dot(n, v);
         if (n_dot_v > 0.0f) {
             float t = clamp(dot(n, vec3(uv - uv_i, (1.0f - d_i) * s)) / n_dot_v, 0.0f, s / v.z);
             uv_i = uv - t * vec2(v.x, v.y);
             ray_height = s > 0.0f ? 1.0f - t * v.z / s : 1.0f;
-            d_i = height_at(material, uv_i, p.lod, fetches);
+            d_i = height_at(material, uv_i, p.height_lod, fetches);
         }
     }
     return trace_result(uv_i, clamp(ray_height, 0.0f, 1.0f), fetches);

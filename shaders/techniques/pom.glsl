@@ -11,7 +11,7 @@ TraceResult trace_pom(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams
     float step_height = 1.0f / float(n);
     vec2 uv_i = uv;
     float layer = 1.0f;
-    float d = height_at(material, uv_i, p.lod, fetches);
+    float d = height_at(material, uv_i, p.height_lod, fetches);
     float above = layer - d;  // ray height over the field at the previous sample
     for (int i = 0; i < MAX_LAYERS; ++i) {
         if (i >= n || layer <= d) {
@@ -20,7 +20,7 @@ TraceResult trace_pom(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams
         above = layer - d;
         uv_i += step_uv;
         layer -= step_height;
-        d = height_at(material, uv_i, p.lod, fetches);
+        d = height_at(material, uv_i, p.height_lod, fetches);
     }
     float below = layer - d;
     if (above > 0.0f && below <= 0.0f) {

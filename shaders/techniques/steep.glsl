@@ -12,14 +12,14 @@ TraceResult trace_steep(sampler2D material, vec2 uv, vec3 view_ts, TechniquePara
     float step_height = 1.0f / float(n);
     vec2 uv_i = uv;
     float layer = 1.0f;
-    float d = height_at(material, uv_i, p.lod, fetches);
+    float d = height_at(material, uv_i, p.height_lod, fetches);
     for (int i = 0; i < MAX_LAYERS; ++i) {
         if (i >= n || layer <= d) {
             break;
         }
         uv_i += step_uv;
         layer -= step_height;
-        d = height_at(material, uv_i, p.lod, fetches);
+        d = height_at(material, uv_i, p.height_lod, fetches);
     }
     return trace_result(uv_i, max(layer, 0.0f), fetches);
 }

@@ -36,6 +36,7 @@ json scene_to_json(const SceneDescription& s) {
             {"min_layers", s.min_layers},
             {"max_layers", s.max_layers},
             {"iterations", s.iterations},
+            {"height_lod", height_lod_info(s.height_lod).name},
             {"shadows", s.shadows},
             {"size", {s.width, s.height}},
             {"shading",
@@ -129,6 +130,11 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
     read(j, "min_layers", s.min_layers, source);
     read(j, "max_layers", s.max_layers, source);
     read(j, "iterations", s.iterations, source);
+    if (j.contains("height_lod")) {
+        std::string name;
+        read(j, "height_lod", name, source);
+        s.height_lod = height_lod_from_name(name, source + ": key 'height_lod'");
+    }
     read(j, "shadows", s.shadows, source);
     if (j.contains("size")) {
         std::vector<int> size;
@@ -238,6 +244,8 @@ shader::TechniqueParams technique_params(const SceneDescription& s) {
     shader::TechniqueParams p;
     p.depth_scale = s.depth_scale;
     p.lod = 0.0f;
+    p.height_lod = 0.0f;
+    p.height_lod_policy = height_lod_info(s.height_lod).glsl_constant;
     p.min_layers = s.min_layers;
     p.max_layers = s.max_layers;
     p.iterations = s.iterations;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/camera.hpp"
+#include "core/height_lod.hpp"
 #include "core/light.hpp"
 #include "core/material.hpp"
 #include "core/mesh.hpp"
@@ -48,6 +49,7 @@ struct SceneDescription {
     int min_layers = 8;
     int max_layers = 32;
     int iterations = 4;
+    HeightLod height_lod = kDefaultHeightLod;  // level of the techniques' height fetches
     bool shadows = false;  // darken self-shadowed points in the colour (truth: shadow rays)
     int width = 1280;
     int height = 720;
@@ -81,7 +83,8 @@ struct Scene {
 
 Scene build_scene(const SceneDescription& description);
 
-// The shared-code parameter struct for this scene (lod is set per pixel by the renderer).
+// The shared-code parameter struct for this scene (lod and height_lod are set per pixel by
+// the renderer; height_lod_policy is the scene's).
 shader::TechniqueParams technique_params(const SceneDescription& scene);
 
 }  // namespace parallax

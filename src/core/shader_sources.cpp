@@ -89,6 +89,9 @@ std::string technique_defines(Technique t) {
     if (t == Technique::vdm) {
         defines += "#define TECHNIQUE_VDM 1\n";
     }
+    if (technique_info(t).height_search == HeightSearch::layers) {
+        defines += "#define TECHNIQUE_LAYERED 1\n";
+    }
     return defines;
 }
 

@@ -44,7 +44,8 @@ AssembledGlsl assemble_glsl(const std::string& defines = "",
                             const std::vector<std::string>& glue_files = {});
 
 // The defines that make shaders/glsl/render.frag call technique `t`: TECHNIQUE_FUNCTION (its
-// glsl_function), and TECHNIQUE_VDM for vdm, whose call takes the table's textures.
+// glsl_function), TECHNIQUE_VDM for vdm, whose call takes the table's textures, and
+// TECHNIQUE_LAYERED for a technique that marches in layers (HeightSearch::layers).
 std::string technique_defines(Technique t);
 
 // assemble_glsl(defines, glue_files).source.

@@ -37,6 +37,10 @@ float normal_curvature(vec3 shape_ts, vec2 w);
 
 // shaders/common/footprint.glsl.
 float footprint_lod(vec2 texture_size, vec2 duv_dx, vec2 duv_dy);
+float footprint_minor_axis(vec2 a, vec2 b);
+vec2 search_step_uv(vec3 view_ts, TechniqueParams p, bool layered);
+float pixel_height_lod(vec2 texture_size, vec2 duv_dx, vec2 duv_dy, vec3 view_ts, TechniqueParams p,
+                       bool layered);
 
 // shaders/common/lighting.glsl.
 vec3 light_direction(LightParams light, vec3 point);

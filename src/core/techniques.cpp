@@ -6,30 +6,34 @@ namespace parallax {
 namespace {
 
 constexpr TechniqueInfo kTechniques[] = {
-    // id, name, GLSL function, data, idea, paper, bump normal, moves uv, shared shader, baked
+    // id, name, GLSL function, data, idea, paper, bump normal, moves uv, shared shader, baked,
+    // height search
     {Technique::none, "none", "trace_none", "-", "plain texture mapping, coarse normal", "-", false,
-     false, true, false},
+     false, true, false, HeightSearch::none},
     {Technique::bump, "bump", "trace_bump", "height",
-     "bump mapping: lighting only, normal from D_u, D_v", "Blinn 1978", true, false, true, false},
+     "bump mapping: lighting only, normal from D_u, D_v", "Blinn 1978", true, false, true, false,
+     HeightSearch::none},
     {Technique::parallax, "parallax", "trace_parallax", "height",
-     "one step: uv' = uv - (v.xy / v.z) (1 - D) s", "Kaneko et al. 2001", true, true, true, false},
+     "one step: uv' = uv - (v.xy / v.z) (1 - D) s", "Kaneko et al. 2001", true, true, true, false,
+     HeightSearch::full_offset},
     {Technique::parallax_limited, "parallax-limited", "trace_parallax_limited", "height",
-     "offset limiting: uv' = uv - v.xy (1 - D) s", "Welsh 2004", true, true, true, false},
+     "offset limiting: uv' = uv - v.xy (1 - D) s", "Welsh 2004", true, true, true, false,
+     HeightSearch::full_offset},
     {Technique::parallax_slope, "parallax-slope", "trace_parallax_slope", "height+gradient",
      "iterate: intersect the ray with the height field's tangent plane", "Premecz 2006", true, true,
-     true, false},
+     true, false, HeightSearch::full_offset},
     {Technique::steep, "steep", "trace_steep", "height",
      "linear march through layers, first sample below the surface", "McGuire & McGuire 2005", true,
-     true, true, false},
+     true, true, false, HeightSearch::layers},
     {Technique::pom, "pom", "trace_pom", "height",
      "linear march, layers by view angle, last segment intersected", "Tatarchuk 2006", true, true,
-     true, false},
+     true, false, HeightSearch::layers},
     {Technique::vdm, "vdm", "trace_vdm", "VDM table",
      "look the hit up in a baked 5D table d(u,v,theta,phi,c); no hit = silhouette",
-     "Wang et al. 2003", true, true, true, true},
+     "Wang et al. 2003", true, true, true, true, HeightSearch::none},
     {Technique::truth, "truth", "-", "micro-mesh",
      "the really displaced surface, ray traced with Embree: the oracle", "ground truth", true, true,
-     false, false},
+     false, false, HeightSearch::none},
 };
 
 }  // namespace

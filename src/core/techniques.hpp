@@ -22,18 +22,27 @@ enum class Technique {
     truth
 };
 
+// How a technique's trace fetches heights along the view ray, which the `step` height level of
+// detail needs (shaders/common/footprint.glsl, search_step_uv).
+enum class HeightSearch {
+    none,         // no height fetch in the trace (none, bump, vdm, truth): height_lod unread
+    full_offset,  // may land anywhere on the ray at once: one step is the full depth offset
+    layers,       // marches in layer_count layers: one step is one layer (TECHNIQUE_LAYERED)
+};
+
 struct TechniqueInfo {
     Technique id;
-    const char* name;           // CLI name, e.g. "parallax-limited"
-    const char* glsl_function;  // entry point in shaders/techniques/, e.g. "trace_pom"
-    const char* data;           // precomputed data it reads, e.g. "height"
-    const char* description;    // one line
-    const char* paper;          // citation
-    bool bump_normal;           // shading perturbs the normal from D_u, D_v (false for `none`)
-    bool moves_uv;              // the seen texel can differ from the one under the pixel
-    bool shared_shader;         // written in shaders/ (false: `truth`, ray traced on the CPU)
-    bool baked;                 // reads a table baked beforehand (`vdm`: src/bake/), not only
-                                // the material, so callers must supply it
+    const char* name;            // CLI name, e.g. "parallax-limited"
+    const char* glsl_function;   // entry point in shaders/techniques/, e.g. "trace_pom"
+    const char* data;            // precomputed data it reads, e.g. "height"
+    const char* description;     // one line
+    const char* paper;           // citation
+    bool bump_normal;            // shading perturbs the normal from D_u, D_v (false for `none`)
+    bool moves_uv;               // the seen texel can differ from the one under the pixel
+    bool shared_shader;          // written in shaders/ (false: `truth`, ray traced on the CPU)
+    bool baked;                  // reads a table baked beforehand (`vdm`: src/bake/), not only
+                                 // the material, so callers must supply it
+    HeightSearch height_search;  // how its height fetches (at height_lod) walk the ray
 };
 
 std::span<const TechniqueInfo> all_techniques();

@@ -50,6 +50,8 @@ CoarseSurface::CoarseSurface(const Scene& scene) : scene_(&scene) {
     const SceneDescription& d = scene.description;
     eye_ = d.camera.eye();
     texture_size_ = glm::vec2(scene.texture.levels[0].width, scene.texture.levels[0].height);
+    params_ = technique_params(d);
+    layered_ = technique_info(d.technique).height_search == HeightSearch::layers;
     const glm::mat4 view_projection =
         d.camera.projection(float(d.width) / float(d.height)) * d.camera.view();
     triangles_ = transform_mesh(scene, view_projection, d.width, d.height);
@@ -94,7 +96,8 @@ bool CoarseSurface::Tile::fragment_behind(int x, int y, const SurfaceFragment& f
 }
 
 // Fragment setup at the pixel centre: perspective-correct varyings, the re-orthonormalised
-// tangent frame, the view vector, and the footprint from the uv at the neighbouring pixel
+// tangent frame, the view vector, and both levels of detail from the footprint: the uv at the
+// neighbouring pixel
 // centre of the pixel's 2x2 quad, on the same triangle's plane (what a GPU quad's fine
 // derivatives see; rows count from the top here and from the bottom in GL, and an even image
 // height keeps the quads aligned).
@@ -129,6 +132,8 @@ void CoarseSurface::fragment_on(int index, int x, int y, SurfaceFragment& out) c
     out.to_eye = to_eye / out.eye_distance;
     out.view_ts = to_tangent_space(out, out.to_eye);
     out.lod = shader::footprint_lod(texture_size_, duv_dx, duv_dy);
+    out.height_lod =
+        shader::pixel_height_lod(texture_size_, duv_dx, duv_dy, out.view_ts, params_, layered_);
 }
 
 }  // namespace parallax

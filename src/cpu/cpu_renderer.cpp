@@ -23,6 +23,7 @@ std::optional<CoveredPixel> shade_pixel(const Scene& scene, shader::sampler2D ma
     using namespace shader;
     TechniqueParams params = technique_params;
     params.lod = f.lod;
+    params.height_lod = f.height_lod;
     TechniqueExtras extras = frame_extras;
     extras.shape_ts = f.shape_ts;
     const Technique technique = scene.description.technique;

@@ -361,6 +361,31 @@ figcaption{font-size:.85em;margin-top:.4em}
 .view h3{margin:1.6em 0 .5em}
 )";
 
+// Which level the searches fetch heights at (docs/conventions.md, "Level of detail").
+std::string height_lod_paragraph(const SweepSpec& spec) {
+    std::vector<std::string> names;
+    for (const HeightLod h : spec.height_lods) {
+        names.push_back(height_lod_info(h).name);
+    }
+    std::vector<std::string> searches;  // the registry's techniques with height fetches
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (t.height_search != HeightSearch::none) {
+            searches.push_back(t.name);
+        }
+    }
+    if (names.empty()) {
+        return "";  // no technique of the sweep fetches heights
+    }
+    return fmt::format(
+        "<p>Height level of detail (the level of every height fetch of {}; shading keeps the "
+        "footprint's): <b>{}</b>{}.</p>\n",
+        html_escape(fmt::format("{}", fmt::join(searches, ", "))),
+        html_escape(fmt::format("{}", fmt::join(names, ", "))),
+        spec.height_lods != std::vector<HeightLod>{kDefaultHeightLod}
+            ? ", each variant once per policy, named by <code>lod=</code> in its parameter"
+            : "");
+}
+
 }  // namespace
 
 std::vector<VariantSummary> summarize(const std::vector<SweepRow>& rows) {
@@ -416,19 +441,21 @@ std::vector<VariantSummary> summarize(const std::vector<SweepRow>& rows) {
 std::string results_csv(const std::vector<SweepRow>& rows) {
     // fmt's "{}" prints the shortest text that reads back as the same double.
     std::string csv =
-        "material,mesh,elevation,technique,parameter,compared_pixels,uv_mean,uv_p95,uv_p99,"
+        "material,mesh,elevation,technique,parameter,height_lod,compared_pixels,uv_mean,uv_p95,"
+        "uv_p99,"
         "uv_max,uv_over_1_texel,coverage_mismatch,color_rmse,color_psnr,color_ssim,"
         "shadow_mismatch,mean_fetches,max_fetches,backend,wall_seconds,image,truth_image,"
         "heatmap_image\n";
     for (const SweepRow& r : rows) {
         const FrameMetrics& m = r.metrics;
         csv += fmt::format(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             csv_field(r.material), csv_field(r.mesh), r.elevation, csv_field(r.technique),
-            csv_field(r.parameter), m.compared_pixels, m.uv_mean, m.uv_p95, m.uv_p99, m.uv_max,
-            m.uv_over_1_texel, m.coverage_mismatch, m.color_rmse, m.color_psnr, m.color_ssim,
-            m.shadow_mismatch, m.mean_fetches, m.max_fetches, csv_field(r.backend), m.wall_seconds,
-            csv_field("report/images/" + r.image), csv_field("report/images/" + r.truth_image),
+            csv_field(r.parameter), csv_field(r.height_lod), m.compared_pixels, m.uv_mean, m.uv_p95,
+            m.uv_p99, m.uv_max, m.uv_over_1_texel, m.coverage_mismatch, m.color_rmse, m.color_psnr,
+            m.color_ssim, m.shadow_mismatch, m.mean_fetches, m.max_fetches, csv_field(r.backend),
+            m.wall_seconds, csv_field("report/images/" + r.image),
+            csv_field("report/images/" + r.truth_image),
             csv_field("report/images/" + r.heatmap_image));
     }
     return csv;
@@ -442,6 +469,7 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
                         {"elevation", r.elevation},
                         {"technique", r.technique},
                         {"parameter", r.parameter},
+                        {"height_lod", r.height_lod},
                         {"backend", r.backend},
                         {"metrics", metrics_json(r.metrics)},
                         {"images",
@@ -502,6 +530,7 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
              fmt::format("{:g}", fmt::join(spec.elevations, ", ")), spec.width, spec.height,
              spec.yaw, spec.distance, spec.depth_scale, spec.material_size, result.total_seconds,
              result.truth_build_seconds)
+      << height_lod_paragraph(spec)
       << "<p>Data: <a href=\"../results.csv\">results.csv</a> (one row per frame), "
       << "<a href=\"../results.json\">results.json</a> (the sweep, the rows and this summary). "
       << "What the numbers mean: docs/metrics.md; how to read this page: docs/compare.md.</p>\n"

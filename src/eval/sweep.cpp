@@ -66,6 +66,18 @@ bool uses_iterations(Technique t) {
     return t == Technique::parallax_slope;
 }
 
+bool uses_height_lod(Technique t) {
+    return technique_info(t).height_search != HeightSearch::none;
+}
+
+std::vector<std::string> height_lod_list(const SweepSpec& s) {
+    std::vector<std::string> names;
+    for (const HeightLod h : s.height_lods) {
+        names.push_back(height_lod_info(h).name);
+    }
+    return names;
+}
+
 double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -136,6 +148,7 @@ void set_variant(SceneDescription& d, const SweepVariant& v) {
     if (v.iterations > 0) {
         d.iterations = v.iterations;
     }
+    d.height_lod = v.height_lod;
 }
 
 // "bricks_sphere_e15": the prefix of every image of one view.
@@ -146,6 +159,7 @@ std::string view_stem(const std::string& material, const std::string& mesh, floa
 std::string variant_stem(const SweepVariant& v) {
     std::string parameter = v.parameter;
     std::erase(parameter, '=');
+    std::replace(parameter.begin(), parameter.end(), ' ', '_');  // "layers32_lodminor"
     return std::string(technique_info(v.technique).name) +
            (parameter.empty() ? "" : "_" + parameter);
 }
@@ -263,6 +277,7 @@ SweepSpec quick_sweep() {
     s.elevations = {90, 60, 30, 15, 5};
     s.layers = {8, 32};
     s.iterations = {1, 4};
+    s.height_lods = {kDefaultHeightLod};
     s.width = 320;
     s.height = 180;
     s.material_size = 128;
@@ -283,6 +298,7 @@ SweepSpec full_sweep() {
     s.elevations = {90, 60, 30, 15, 5};
     s.layers = {8, 16, 32, 64};
     s.iterations = {1, 2, 4, 8};
+    s.height_lods = {kDefaultHeightLod};
     s.width = 640;
     s.height = 360;
     s.material_size = 256;
@@ -325,6 +341,11 @@ void validate(const SweepSpec& s) {
     check_counts(s.layers, shader::MAX_LAYERS, "--layers", any(uses_layers), "steep and pom");
     check_counts(s.iterations, shader::MAX_SLOPE_ITERATIONS, "--iterations", any(uses_iterations),
                  "parallax-slope");
+    if (any(uses_height_lod) && s.height_lods.empty()) {
+        throw Error("--height-lods: the sweep needs at least one policy (one of: " +
+                    height_lod_names() + ")");
+    }
+    check_unique(height_lod_list(s), "--height-lods");
     if (!(std::isfinite(s.yaw))) {
         throw Error("--yaw: expected a finite number of degrees");
     }
@@ -350,6 +371,7 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
             {"elevations", s.elevations},
             {"layers", s.layers},
             {"iterations", s.iterations},
+            {"height_lods", height_lod_list(s)},
             {"size", {s.width, s.height}},
             {"yaw", s.yaw},
             {"distance", s.distance},
@@ -371,17 +393,33 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
 
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
     std::vector<SweepVariant> variants;
+    // The policy joins the parameter only where the sweep is not the default policy alone, so
+    // the presets' variant names and files stay as they were.
+    const bool name_policy = spec.height_lods != std::vector<HeightLod>{kDefaultHeightLod};
+    const auto with_policies = [&](Technique t, int layers, int iterations,
+                                   const std::string& parameter) {
+        if (!uses_height_lod(t)) {
+            variants.push_back({t, layers, iterations, parameter});
+            return;
+        }
+        for (const HeightLod h : spec.height_lods) {
+            const std::string lod =
+                name_policy ? std::string("lod=") + height_lod_info(h).name : "";
+            const std::string space = parameter.empty() || lod.empty() ? "" : " ";
+            variants.push_back({t, layers, iterations, parameter + space + lod, false, h});
+        }
+    };
     for (const Technique t : spec.techniques) {
         if (uses_layers(t)) {
             for (const int n : spec.layers) {
-                variants.push_back({t, n, 0, "layers=" + std::to_string(n)});
+                with_policies(t, n, 0, "layers=" + std::to_string(n));
             }
         } else if (uses_iterations(t)) {
             for (const int n : spec.iterations) {
-                variants.push_back({t, 0, n, "iterations=" + std::to_string(n)});
+                with_policies(t, 0, n, "iterations=" + std::to_string(n));
             }
         } else {
-            variants.push_back({t, 0, 0, ""});
+            with_policies(t, 0, 0, "");
             if (t == Technique::vdm) {
                 variants.push_back({t, 0, 0, "shadows", true});
             }
@@ -462,17 +500,19 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                     set_variant(scene.description, v);
                     const Frame frame = renderer.render(scene);
                     PixelErrors errors;
-                    SweepRow row{material,
-                                 mesh,
-                                 elevation,
-                                 name,
-                                 v.parameter,
-                                 backend_name(spec.backend),
-                                 compare_frames(frame, v.shadows ? shadowed_truth : truth_frame,
-                                                texels, &errors),
-                                 stem + "_" + variant_stem(v) + ".png",
-                                 v.shadows ? shadowed_truth_image : truth_image,
-                                 stem + "_" + variant_stem(v) + "_heat.png"};
+                    SweepRow row{
+                        material,
+                        mesh,
+                        elevation,
+                        name,
+                        v.parameter,
+                        uses_height_lod(v.technique) ? height_lod_info(v.height_lod).name : "",
+                        backend_name(spec.backend),
+                        compare_frames(frame, v.shadows ? shadowed_truth : truth_frame, texels,
+                                       &errors),
+                        stem + "_" + variant_stem(v) + ".png",
+                        v.shadows ? shadowed_truth_image : truth_image,
+                        stem + "_" + variant_stem(v) + "_heat.png"};
                     save_png(image_dir / row.image, color_for_display(frame));
                     save_png(image_dir / row.heatmap_image, uv_error_heatmap(errors));
                     result.rows.push_back(std::move(row));

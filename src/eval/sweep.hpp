@@ -14,6 +14,7 @@
 
 #include "bake/vdm_compress.hpp"
 #include "bake/vdm_table.hpp"
+#include "core/height_lod.hpp"
 #include "core/techniques.hpp"
 #include "eval/metrics.hpp"
 
@@ -34,6 +35,9 @@ struct SweepSpec {
     std::vector<float> elevations;  // camera pitch above the xz-plane, degrees in (0, 90]
     std::vector<int> layers;        // steep, pom: each value sets both min and max layers
     std::vector<int> iterations;    // parallax-slope
+    // Height LOD policies: every variant of a technique with height fetches (HeightSearch other
+    // than none) runs once per policy. The presets hold the default policy alone.
+    std::vector<HeightLod> height_lods;
     int width = 320;
     int height = 180;
     float yaw = 30.0f;  // camera azimuth, degrees (docs/conventions.md, OrbitCamera)
@@ -63,13 +67,15 @@ nlohmann::json sweep_to_json(const SweepSpec& spec);
 
 // One technique at one value of its parameter; `parameter` is "layers=32", "iterations=4",
 // "shadows" (vdm with its own self-shadowing, measured against truth with shadow rays) or ""
-// for techniques without one.
+// for techniques without one; " lod=minor" is appended (or "lod=minor" is the parameter) when
+// the sweep's height LOD policies are other than the default alone.
 struct SweepVariant {
     Technique technique;
     int layers = 0;
     int iterations = 0;
     std::string parameter;
     bool shadows = false;
+    HeightLod height_lod = kDefaultHeightLod;
 };
 // Every variant of the sweep in a stable order: techniques as given, parameter values as given.
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec);
@@ -82,10 +88,11 @@ struct SweepRow {
     std::string material;
     std::string mesh;
     float elevation = 0.0f;
-    std::string technique;  // registry name
-    std::string parameter;  // as SweepVariant::parameter
-    std::string backend;    // backend_name() of the renderer that drew the frame
-    FrameMetrics metrics;   // wall_seconds: GPU frames include the read-back
+    std::string technique;   // registry name
+    std::string parameter;   // as SweepVariant::parameter
+    std::string height_lod;  // the policy's name; "" for a technique without height fetches
+    std::string backend;     // backend_name() of the renderer that drew the frame
+    FrameMetrics metrics;    // wall_seconds: GPU frames include the read-back
     std::string image;
     std::string truth_image;  // with shadows for a "shadows" variant
     std::string heatmap_image;

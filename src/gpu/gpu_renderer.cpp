@@ -230,6 +230,8 @@ void set_uniforms(GLuint program, const Scene& scene) {
     const shader::TechniqueParams p = technique_params(d);
     glUniform1f(at("u_params.depth_scale"), p.depth_scale);
     glUniform1f(at("u_params.lod"), 0.0f);
+    glUniform1f(at("u_params.height_lod"), 0.0f);
+    glUniform1i(at("u_params.height_lod_policy"), p.height_lod_policy);
     glUniform1i(at("u_params.min_layers"), p.min_layers);
     glUniform1i(at("u_params.max_layers"), p.max_layers);
     glUniform1i(at("u_params.iterations"), p.iterations);

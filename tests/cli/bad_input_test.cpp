@@ -126,6 +126,16 @@ TEST_F(BadInput, ScenefileWithWrongTypeNamesKey) {
     EXPECT_NE(r.err.find("yaw"), std::string::npos) << r.err;
 }
 
+TEST_F(BadInput, UnknownHeightLodNamesFlagAndPolicies) {
+    const CliResult r = fail("--height-lod fine");
+    EXPECT_NE(r.err.find("--height-lod"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'fine'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("level0, minor, step, major"), std::string::npos) << r.err;
+    std::ofstream(dir / "scene.json") << R"({"height_lod": "fine"})";
+    const CliResult f = fail("--scene " + (dir / "scene.json").string());
+    EXPECT_NE(f.err.find("height_lod"), std::string::npos) << f.err;
+}
+
 TEST_F(BadInput, GoodInputWritesAllThreeFiles) {
     // The control case: the same invocation with valid inputs succeeds, so the failures above
     // are about their inputs and not the harness.

@@ -78,7 +78,7 @@ ProcessResult validate(const testing::TempDir& dir, const std::string& name,
 
 // A fragment shader main() that traces with `function` and shades the result, as the GPU glue
 // does: a sampler uniform, interpolated uv and texture-space vectors, TechniqueParams filled
-// from constants.
+// from constants and both levels of detail from the footprint.
 std::string fragment_main(const TechniqueInfo& info) {
     return std::string(R"(layout(binding = 0) uniform sampler2D u_material;
 layout(location = 0) in vec2 v_uv;
@@ -89,11 +89,14 @@ layout(location = 0) out vec4 o_colour;
 void main() {
     TechniqueParams p;
     p.depth_scale = 0.05f;
-    p.lod = 0.0f;
     p.min_layers = 8;
     p.max_layers = 32;
     p.iterations = 4;
+    p.height_lod_policy = HEIGHT_LOD_STEP;
     vec3 view_ts = normalize(v_view_ts);
+    vec2 size = vec2(textureSize(u_material, 0));
+    p.lod = footprint_lod(size, dFdx(v_uv), dFdy(v_uv));
+    p.height_lod = pixel_height_lod(size, dFdx(v_uv), dFdy(v_uv), view_ts, p, true);
     TraceResult r = )") +
            info.glsl_function + R"((u_material, v_uv, view_ts, p);
     ShadingInputs s;

@@ -118,6 +118,51 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
     EXPECT_GT(shadowed_pixels, 100) << "the shadow runs must have shadows to compare";
 }
 
+// Every height LOD policy picks the same level on both sides (pixel_height_lod, called by the
+// CPU's fragment setup and by render.frag), within the bounds above, for every technique with
+// height fetches: layered (the step divided by the layers, TECHNIQUE_LAYERED on the GPU) and
+// not. A policy the GPU did not receive (a forgotten uniform reads 0, level0) would show: at
+// this grazing view the policies' frames differ from each other.
+TEST(GpuParity, EveryHeightLodPolicy) {
+    for (const std::string mesh : {"plane", "sphere"}) {
+        SceneDescription d;
+        d.mesh = mesh;
+        d.material.builtin = "spikes";
+        d.material.builtin_size = 128;
+        d.width = 160;
+        d.height = 90;
+        d.camera.pitch_deg = 15.0f;
+        d.min_layers = d.max_layers = 8;  // steps of ~3 texels: `step` reads level ~1.6
+        Scene scene = build_scene(d);
+        const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        for (const TechniqueInfo& t : shader_techniques()) {
+            if (t.height_search == HeightSearch::none) {
+                continue;
+            }
+            scene.description.technique = t.id;
+            std::vector<float> level0_u;
+            for (const HeightLodInfo& h : all_height_lods()) {
+                scene.description.height_lod = h.id;
+                const Frame cpu = render_cpu(scene);
+                const Frame g = gpu().render(scene);
+                const Parity p = parity(cpu, g, texels);
+                const std::string where = mesh + "/" + t.name + " --height-lod " + h.name;
+                std::printf(
+                    "%-40s coverage mismatch %.4f  uv within 0.05 texel %.4f  PSNR %.1f dB\n",
+                    where.c_str(), p.coverage_mismatch, p.uv_within, p.psnr);
+                EXPECT_LE(p.coverage_mismatch, 0.005) << where;
+                EXPECT_GE(p.uv_within, 0.99) << where;
+                EXPECT_GE(p.psnr, 40.0) << where;
+                if (h.id == HeightLod::level0) {
+                    level0_u = cpu.u;
+                } else {
+                    EXPECT_NE(cpu.u, level0_u) << where << " draws the same frame as level0";
+                }
+            }
+        }
+    }
+}
+
 TEST(GpuProgram, CompileErrorsNameTheFileAndLine) {
     gpu();  // a current context
     const AssembledGlsl vertex = assemble_glsl("", {"glsl/render.vert"});

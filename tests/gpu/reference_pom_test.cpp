@@ -95,7 +95,7 @@ TEST(ReferencePom, SameCoverageAndCostAsPom) {
 // final segment and fetch count. So the timing compares two ways of writing one algorithm.
 TEST(ReferencePom, IsPomWhenItsFetchesUsePomsLevel) {
     GpuRenderer::TechniqueSource probe = kReference;
-    probe.defines = "#define texture(sampler, uv) textureLod(sampler, uv, p.lod)\n";
+    probe.defines = "#define texture(sampler, uv) textureLod(sampler, uv, p.height_lod)\n";
     for (const float pitch : {35.0f, 12.0f}) {
         const Scene scene = build_scene(pom_scene("sphere", pitch));
         const Frame ours = render_with({}, scene);

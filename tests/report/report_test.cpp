@@ -101,11 +101,13 @@ TEST_F(CompareReport, CsvHasHeaderAndOneRowPerFrame) {
     const std::vector<std::string> lines = lines_of(read_text(out() / "results.csv"));
     ASSERT_EQ(lines.size(), 3u) << "expected a header and rows for none and pom layers=8";
     EXPECT_EQ(
-        lines[0].rfind("material,mesh,elevation,technique,parameter,compared_pixels,uv_mean,", 0),
+        lines[0].rfind(
+            "material,mesh,elevation,technique,parameter,height_lod,compared_pixels,uv_mean,", 0),
         0u)
         << lines[0];
-    EXPECT_EQ(lines[1].rfind("bricks,plane,30,none,,", 0), 0u) << lines[1];
-    EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8,", 0), 0u) << lines[2];
+    // none fetches no heights: no policy; pom's is the default, not named in its parameter.
+    EXPECT_EQ(lines[1].rfind("bricks,plane,30,none,,,", 0), 0u) << lines[1];
+    EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8,major,", 0), 0u) << lines[2];
 }
 
 TEST_F(CompareReport, JsonHoldsSpecRowsAndExistingFiles) {
@@ -134,6 +136,30 @@ TEST_F(CompareReport, JsonHoldsSpecRowsAndExistingFiles) {
         EXPECT_EQ(bytes.substr(8, 4), "WEBP");
         EXPECT_NE(bytes.find("ANIM"), std::string::npos) << a.dump() << " is not animated";
     }
+}
+
+// --height-lods is a sweep axis: each technique with height fetches runs once per policy,
+// named in its parameter and recorded in the CSV, the JSON and the report; others run once.
+TEST(CompareHeightLods, EachSearchVariantRunsOncePerPolicy) {
+    TempDir dir;
+    const CliResult r = run_cli(compare_command(dir / "cmp", {{"--techniques", "bump,pom"},
+                                                              {"--height-lods", "level0,step"},
+                                                              {"--animation-frames", "0"}}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::vector<std::string> lines = lines_of(read_text(dir / "cmp" / "results.csv"));
+    ASSERT_EQ(lines.size(), 4u) << "a header, bump once, pom once per policy";
+    EXPECT_EQ(lines[1].rfind("bricks,plane,30,bump,,,", 0), 0u) << lines[1];
+    EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8 lod=level0,level0,", 0), 0u) << lines[2];
+    EXPECT_EQ(lines[3].rfind("bricks,plane,30,pom,layers=8 lod=step,step,", 0), 0u) << lines[3];
+    const nlohmann::json json = nlohmann::json::parse(read_text(dir / "cmp" / "results.json"));
+    EXPECT_EQ(json["spec"]["height_lods"], nlohmann::json({"level0", "step"}));
+    ASSERT_EQ(json["rows"].size(), 3u);
+    EXPECT_EQ(json["rows"][2]["height_lod"], "step");
+    EXPECT_TRUE(
+        fs::exists(dir / "cmp" / json["rows"][2]["images"]["technique"].get<std::string>()));
+    const std::string html = read_text(dir / "cmp" / "report" / "index.html");
+    EXPECT_NE(html.find("<b>level0, step</b>"), std::string::npos);
+    EXPECT_NE(html.find("layers=8 lod=level0"), std::string::npos);
 }
 
 TEST_F(CompareReport, EveryLinkInTheReportResolves) {
@@ -277,6 +303,15 @@ TEST_F(CompareBadInput, EmptySweepAxes) {
     fail({{"--elevations", ""}}, "--elevations");
     fail({{"--meshes", ""}}, "--meshes");
     fail({{"--layers", ""}}, "--layers");
+    EXPECT_TRUE(left_behind().empty());
+}
+
+TEST_F(CompareBadInput, BadHeightLodPolicies) {
+    const std::string err = fail({{"--height-lods", "major,blurry"}}, "--height-lods");
+    EXPECT_NE(err.find("blurry"), std::string::npos) << err;
+    EXPECT_NE(err.find("level0, minor, step, major"), std::string::npos) << err;
+    fail({{"--height-lods", "minor,minor"}}, "--height-lods");
+    fail({{"--height-lods", ""}}, "--height-lods");
     EXPECT_TRUE(left_behind().empty());
 }
 

@@ -78,6 +78,7 @@ TechniqueParams params(float depth_scale, int min_layers, int max_layers, int it
     TechniqueParams p;
     p.depth_scale = depth_scale;
     p.lod = 0.0f;
+    p.height_lod = 0.0f;
     p.min_layers = min_layers;
     p.max_layers = max_layers;
     p.iterations = iterations;

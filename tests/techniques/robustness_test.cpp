@@ -146,7 +146,7 @@ std::string describe(Technique t, const std::string& field, vec3 v, const Techni
                      const TraceResult& r) {
     std::ostringstream s;
     s << technique_info(t).name << " on " << field << ": v (" << v.x << "," << v.y << "," << v.z
-      << ") s " << p.depth_scale << " lod " << p.lod << " layers " << p.min_layers << ".."
+      << ") s " << p.depth_scale << " lod " << p.height_lod << " layers " << p.min_layers << ".."
       << p.max_layers << " iterations " << p.iterations << " -> uv (" << r.uv.x << "," << r.uv.y
       << ") height " << r.height << " fetches " << r.fetches;
     return s.str();
@@ -179,6 +179,7 @@ std::vector<TechniqueParams> requests(Technique t) {
                     TechniqueParams p;
                     p.depth_scale = s;
                     p.lod = lod;
+                    p.height_lod = lod;
                     p.min_layers = l.min;
                     p.max_layers = l.max;
                     p.iterations = n;
@@ -263,6 +264,7 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                         TechniqueParams p;
                         p.depth_scale = s;
                         p.lod = lod;
+                        p.height_lod = lod;
                         p.min_layers = 8;
                         p.max_layers = 100000;
                         p.iterations = 1000;

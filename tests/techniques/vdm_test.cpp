@@ -34,6 +34,7 @@ TechniqueParams params(float depth_scale) {
     TechniqueParams p;
     p.depth_scale = depth_scale;
     p.lod = 0.0f;
+    p.height_lod = 0.0f;
     p.min_layers = 8;
     p.max_layers = 32;
     p.iterations = 4;
