@@ -98,5 +98,6 @@ ImageF render_tile(int size, Texel texel) {
 ImageF generate_bricks(int size);
 ImageF generate_cobbles(int size);
 ImageF generate_spikes(int size);
+ImageF generate_grates(int size);
 
 }  // namespace parallax::procedural

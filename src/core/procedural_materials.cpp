@@ -15,6 +15,7 @@ constexpr BuiltinMaterial kBuiltins[] = {
     {"bricks", procedural::generate_bricks},
     {"cobbles", procedural::generate_cobbles},
     {"spikes", procedural::generate_spikes},
+    {"grates", procedural::generate_grates},
 };
 
 // Keeps every cell of the finest grid (spikes: 8 x 8 cells per tile) at least a texel wide.

@@ -17,7 +17,7 @@ constexpr const char* kDefaultMaterial = "bricks";
 // and naming the value for a size below 8.
 Material builtin_material(std::string_view name, int size = 512);
 
-// "bricks", "cobbles", "spikes", in that order.
+// "bricks", "cobbles", "spikes", "grates", in that order.
 std::vector<std::string> builtin_material_names();
 // Whether `name` is one of builtin_material_names().
 bool is_builtin_material(std::string_view name);

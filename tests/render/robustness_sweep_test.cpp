@@ -61,7 +61,9 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
         }
     }
     // materials x meshes x techniques x pitches x depths.
-    EXPECT_EQ(frames, 3 * 5 * int(shader_techniques().size()) * 5 * 3);
+    EXPECT_EQ(frames, int(builtin_material_names().size() * mesh_names().size() *
+                          shader_techniques().size()) *
+                          5 * 3);
 }
 
 }  // namespace

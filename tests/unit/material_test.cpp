@@ -267,8 +267,12 @@ TEST_P(BuiltinMaterial, TilesSeamlessly) {
 }
 
 // The check above can fail: cropping the tile to 15/16 of its width puts its seam through the
-// middle of a row of bricks, stones or spikes, against the first column.
-TEST_P(BuiltinMaterial, SeamCheckRejectsACroppedTile) {
+// middle of a row of bricks, stones or spikes, against the first column. Not for grates: its
+// floor already meets its two-level walls at the full step inside the tile, so no seam can be
+// rougher than that; GratesWallsKeepTheirWidth checks its tiling instead (across the seam).
+class ContinuousBuiltinMaterial : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ContinuousBuiltinMaterial, SeamCheckRejectsACroppedTile) {
     const Material m = builtin_material(GetParam(), 256);
     ImageF cropped(240, 256, 4);
     for (int y = 0; y < 256; ++y) {
@@ -293,21 +297,25 @@ TEST_P(BuiltinMaterial, IsDeterministic) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BuiltinMaterial, ::testing::ValuesIn(builtin_material_names()));
+INSTANTIATE_TEST_SUITE_P(All, ContinuousBuiltinMaterial,
+                         ::testing::Values("bricks", "cobbles", "spikes"));
 
 TEST(BuiltinMaterials, NamesAndDefault) {
-    EXPECT_EQ(builtin_material_names(), (std::vector<std::string>{"bricks", "cobbles", "spikes"}));
+    EXPECT_EQ(builtin_material_names(),
+              (std::vector<std::string>{"bricks", "cobbles", "spikes", "grates"}));
     EXPECT_EQ(builtin_material(kDefaultMaterial, 16).name, "bricks");
 }
 
 TEST(BuiltinMaterials, DifferFromEachOther) {
     EXPECT_NE(builtin_material("bricks", 32).hash, builtin_material("cobbles", 32).hash);
     EXPECT_NE(builtin_material("cobbles", 32).hash, builtin_material("spikes", 32).hash);
+    EXPECT_NE(builtin_material("spikes", 32).hash, builtin_material("grates", 32).hash);
 }
 
 TEST(BuiltinMaterials, UnknownNameListsTheValidNames) {
     const std::string message = error_message([] { builtin_material("marble"); });
     EXPECT_NE(message.find("'marble'"), std::string::npos) << message;
-    EXPECT_NE(message.find("bricks, cobbles, spikes"), std::string::npos) << message;
+    EXPECT_NE(message.find("bricks, cobbles, spikes, grates"), std::string::npos) << message;
 }
 
 TEST(BuiltinMaterials, SizeBelowEightIsAnErrorNamingTheValue) {
