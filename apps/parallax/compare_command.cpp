@@ -35,6 +35,7 @@ struct CompareFlags {
     int animation_frames = 0;
     std::string out_dir = "compare";
     std::string backend = "cpu";
+    std::string truth_spp;
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
     bool has(const char* name) const {
@@ -141,6 +142,8 @@ SweepSpec describe(const CompareFlags& f) {
     if (f.has("--animation-frames"))
         s.animation_frames = f.animation_frames;
     s.backend = parse_backend(f.backend);
+    if (f.has("--truth-spp"))
+        s.truth_spp = parse_truth_spp(f.truth_spp);
     validate(s);
     return s;
 }
@@ -326,6 +329,9 @@ Action add_compare_command(CLI::App& app) {
                          "compare's output")
             ->capture_default_str());
     add_backend_flag(*compare, flags->backend);
+    add_truth_spp_flag(*compare, flags->truth_spp,
+                       defaults([](const SweepSpec& s) { return std::to_string(s.truth_spp); }));
+    flags->options.push_back(compare->get_option("--truth-spp"));
     return [flags] {
         const SweepSpec spec = describe(*flags);
         const fs::path target = target_folder(flags->out_dir);

@@ -1,5 +1,8 @@
 #include "frame_renderer.hpp"
 
+#include <charconv>
+
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "core/error.hpp"
@@ -19,8 +22,10 @@ std::string surface_key(const Scene& scene) {
 }  // namespace
 
 FrameRenderer::FrameRenderer(const std::string& backend, TruthOptions truth_options,
-                             VdmSourceOptions vdm_options)
-    : truth_options_(truth_options), vdm_options_(std::move(vdm_options)) {
+                             VdmSourceOptions vdm_options, TruthRenderOptions truth_render_options)
+    : truth_options_(truth_options),
+      truth_render_options_(truth_render_options),
+      vdm_options_(std::move(vdm_options)) {
     if (backend == "gpu") {
         gpu_ = std::make_unique<GpuRenderer>();
     } else if (backend != "cpu") {
@@ -54,7 +59,7 @@ Frame FrameRenderer::render(const Scene& scene) {
             truth_ = std::make_unique<TruthScene>(scene, truth_options_);
             truth_key_ = key;
         }
-        return render_truth(scene, *truth_);
+        return render_truth(scene, *truth_, truth_render_options_);
     }
     return gpu_ ? gpu_->render(scene) : render_cpu(scene);
 }
@@ -68,6 +73,25 @@ void add_backend_flag(CLI::App& app, std::string& backend) {
                    "cpu (reference renderer) or gpu (OpenGL 4.5 through EGL: the GPU's driver, "
                    "or Mesa llvmpipe on machines without one); truth always runs on the CPU")
         ->capture_default_str();
+}
+
+void add_truth_spp_flag(CLI::App& app, std::string& spp, const std::string& defaults) {
+    app.add_option("--truth-spp", spp,
+                   "truth: N x N rays per pixel for the colour, each shaded at mip level 0 and "
+                   "averaged (1: the pixel-centre ray at the technique's LOD); the AOVs come from "
+                   "the centre ray" +
+                       defaults);
+}
+
+int parse_truth_spp(const std::string& text) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value < 1 ||
+        value > kMaxTruthSpp) {
+        throw Error(
+            fmt::format("--truth-spp: expected an integer in [1, {}], got {}", kMaxTruthSpp, text));
+    }
+    return value;
 }
 
 }  // namespace parallax::cli

@@ -22,7 +22,8 @@ class FrameRenderer {
     // backend: "cpu" or "gpu" (parallax::Error naming --backend otherwise). The GPU context is
     // opened here, so a machine without one fails before any work.
     explicit FrameRenderer(const std::string& backend, TruthOptions truth_options = {},
-                           VdmSourceOptions vdm_options = {});
+                           VdmSourceOptions vdm_options = {},
+                           TruthRenderOptions truth_render_options = {});
 
     // Gives a vdm scene its table (the same object while material and depth stay the same),
     // so that what is written with the frame (its sidecar) knows the table too.
@@ -35,6 +36,7 @@ class FrameRenderer {
   private:
     std::unique_ptr<GpuRenderer> gpu_;
     TruthOptions truth_options_;
+    TruthRenderOptions truth_render_options_;
     std::unique_ptr<TruthScene> truth_;
     std::string truth_key_;
     VdmSourceOptions vdm_options_;
@@ -44,5 +46,12 @@ class FrameRenderer {
 
 // The flag that picks the backend, for commands that render.
 void add_backend_flag(CLI::App& app, std::string& backend);
+
+// --truth-spp N: N x N rays per pixel for truth's colour (TruthRenderOptions::spp). Taken as
+// text, so that every bad value gets the same one-line error:
+// "--truth-spp: expected an integer in [1, 8], got X".
+// `defaults` ends the help text: " (default: 1)".
+void add_truth_spp_flag(CLI::App& app, std::string& spp, const std::string& defaults);
+int parse_truth_spp(const std::string& text);
 
 }  // namespace parallax::cli

@@ -19,6 +19,7 @@ struct RenderFlags {
     bool quiet = false;
     std::string backend = "cpu";
     float truth_density = 1.0f;
+    std::string truth_spp = "1";
 };
 
 std::filesystem::path with_extension(const std::string& path, const char* extension) {
@@ -44,6 +45,7 @@ Action add_render_command(CLI::App& app) {
         ->add_option("--truth-density", flags->truth_density,
                      "truth: micro-mesh vertices per texel along u and v (>= 1)")
         ->capture_default_str();
+    add_truth_spp_flag(*render, flags->truth_spp, " (default: 1)");
     return [flags] {
         const SceneDescription description = flags->scene.describe();
         const std::vector<std::string> inputs = flags->scene.input_files();
@@ -62,10 +64,12 @@ Action add_render_command(CLI::App& app) {
             throw Error("--truth-density: expected a number in [1, 8], got " +
                         std::to_string(flags->truth_density));
         }
+        const TruthRenderOptions truth_render{parse_truth_spp(flags->truth_spp)};
         Scene scene = build_scene(description);
         VdmSourceOptions vdm;
         vdm.table_file = flags->scene.vdm_table;
-        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density}, vdm);
+        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density}, vdm,
+                               truth_render);
         renderer.attach_table(scene);
         const Frame frame = renderer.render(scene);
         write_frame(scene, frame, outputs);

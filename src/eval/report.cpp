@@ -224,6 +224,38 @@ std::string summary_table(const std::vector<VariantSummary>& summary) {
     return h.str();
 }
 
+// Shimmer per animated variant: the truth (its own frame change) first, then the variants
+// closest to its change first.
+std::string shimmer_table(const SweepSpec& spec, const SweepResult& result) {
+    std::vector<const SweepAnimation*> order;
+    for (const SweepAnimation& a : result.animations) {
+        order.push_back(&a);
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
+        return (a->technique == "truth") > (b->technique == "truth") ||
+               ((a->technique == "truth") == (b->technique == "truth") &&
+                std::fabs(a->shimmer) < std::fabs(b->shimmer));
+    });
+    std::ostringstream h;
+    h << fmt::format(
+        "<p>Shimmer: the animation's mean frame-to-frame colour change minus the truth "
+        "animation's ({}&times;{} rays per pixel), over every pixel and channel of the "
+        "display-encoded frames (1 = full scale; &times;255 for 8-bit steps). Positive: the "
+        "technique flickers or crawls more than the truth; negative: it changes less (blur, or "
+        "motion it misses). docs/metrics.md defines it.</p>\n",
+        spec.truth_spp, spec.truth_spp);
+    h << "<table class=\"summary\">\n<thead><tr><th>technique</th><th>parameter</th>"
+      << "<th>mean frame<br>change</th><th>shimmer</th></tr></thead>\n<tbody>\n";
+    for (const SweepAnimation* a : order) {
+        h << fmt::format(
+            "<tr><td><b>{}</b></td><td>{}</td><td>{:.4f}</td><td>{}</td></tr>\n",
+            html_escape(a->technique), html_escape(a->parameter), a->mean_frame_change,
+            a->technique == "truth" ? std::string("&mdash;") : fmt::format("{:+.4f}", a->shimmer));
+    }
+    h << "</tbody></table>\n";
+    return h.str();
+}
+
 std::string animations_section(const SweepSpec& spec, const SweepResult& result) {
     std::ostringstream h;
     if (result.animations.empty()) {
@@ -233,15 +265,18 @@ std::string animations_section(const SweepSpec& spec, const SweepResult& result)
     h << "<p>" << html_escape(result.showcase) << ", the camera's yaw swinging &plusmn;30&deg; "
       << "about " << spec.yaw << "&deg; over " << spec.animation_frames << " frames; each "
       << "technique at its largest parameter value in the sweep. Where the texture slides over "
-      << "the surface as the camera moves, the technique misjudges depth.</p>\n<div "
-         "class=\"anims\">\n";
+      << "the surface as the camera moves, the technique misjudges depth.</p>\n"
+      << shimmer_table(spec, result) << "<div class=\"anims\">\n";
     for (const SweepAnimation& a : result.animations) {
         const std::string name = variant_name(a.technique, a.parameter);
         h << fmt::format(
             "<figure><img src=\"anim/{}\" width=\"{}\" height=\"{}\" alt=\"{}\"><figcaption>{}"
-            "</figcaption></figure>\n",
+            "{}</figcaption></figure>\n",
             html_escape(a.file), spec.animation_width, spec.animation_height, html_escape(name),
-            html_escape(name));
+            html_escape(name),
+            a.technique == "truth"
+                ? fmt::format(" &mdash; frame change {:.4f}", a.mean_frame_change)
+                : fmt::format(" &mdash; shimmer {:+.4f}", a.shimmer));
     }
     h << "</div>\n";
     return h.str();
@@ -419,17 +454,29 @@ std::string results_csv(const std::vector<SweepRow>& rows) {
         "material,mesh,elevation,technique,parameter,compared_pixels,uv_mean,uv_p95,uv_p99,"
         "uv_max,uv_over_1_texel,coverage_mismatch,color_rmse,color_psnr,color_ssim,"
         "shadow_mismatch,mean_fetches,max_fetches,backend,wall_seconds,image,truth_image,"
-        "heatmap_image\n";
+        "heatmap_image,truth_spp\n";
     for (const SweepRow& r : rows) {
         const FrameMetrics& m = r.metrics;
         csv += fmt::format(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             csv_field(r.material), csv_field(r.mesh), r.elevation, csv_field(r.technique),
             csv_field(r.parameter), m.compared_pixels, m.uv_mean, m.uv_p95, m.uv_p99, m.uv_max,
             m.uv_over_1_texel, m.coverage_mismatch, m.color_rmse, m.color_psnr, m.color_ssim,
             m.shadow_mismatch, m.mean_fetches, m.max_fetches, csv_field(r.backend), m.wall_seconds,
             csv_field("report/images/" + r.image), csv_field("report/images/" + r.truth_image),
-            csv_field("report/images/" + r.heatmap_image));
+            csv_field("report/images/" + r.heatmap_image), r.truth_spp);
+    }
+    return csv;
+}
+
+std::string animations_csv(const SweepSpec& spec, const SweepResult& result) {
+    std::string csv =
+        "technique,parameter,backend,frames,truth_spp,mean_frame_change,shimmer,file\n";
+    for (const SweepAnimation& a : result.animations) {
+        csv += fmt::format(
+            "{},{},{},{},{},{},{},{}\n", csv_field(a.technique), csv_field(a.parameter),
+            a.technique == "truth" ? "cpu" : backend_name(spec.backend), spec.animation_frames,
+            spec.truth_spp, a.mean_frame_change, a.shimmer, csv_field("report/anim/" + a.file));
     }
     return csv;
 }
@@ -443,6 +490,7 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
                         {"technique", r.technique},
                         {"parameter", r.parameter},
                         {"backend", r.backend},
+                        {"truth_spp", r.truth_spp},
                         {"metrics", metrics_json(r.metrics)},
                         {"images",
                          {{"technique", "report/images/" + r.image},
@@ -469,7 +517,11 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
     for (const SweepAnimation& a : result.animations) {
         animations.push_back({{"technique", a.technique},
                               {"parameter", a.parameter},
-                              {"file", "report/anim/" + a.file}});
+                              {"file", "report/anim/" + a.file},
+                              {"frames", spec.animation_frames},
+                              {"truth_spp", spec.truth_spp},
+                              {"mean_frame_change", a.mean_frame_change},
+                              {"shimmer", a.shimmer}});
     }
     return {{"generator", kCompareGenerator},
             {"version", PARALLAX_VERSION},
@@ -503,7 +555,8 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
              spec.yaw, spec.distance, spec.depth_scale, spec.material_size, result.total_seconds,
              result.truth_build_seconds)
       << "<p>Data: <a href=\"../results.csv\">results.csv</a> (one row per frame), "
-      << "<a href=\"../results.json\">results.json</a> (the sweep, the rows and this summary). "
+      << "<a href=\"../results.json\">results.json</a> (the sweep, the rows and this summary), "
+      << "<a href=\"../animations.csv\">animations.csv</a> (shimmer per animation). "
       << "What the numbers mean: docs/metrics.md; how to read this page: docs/compare.md.</p>\n"
       << "<nav><a href=\"#summary\">summary</a><a href=\"#frontier\">cost and quality</a>"
       << (std::any_of(result.rows.begin(), result.rows.end(),
@@ -515,11 +568,13 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
       << "views of the per-frame value (uv error over the pixels both frames cover). "
       << fmt::format(
              "Technique frames rendered by <b>{}</b>{}; the truth is ray traced on the "
-             "CPU.</p>\n",
+             "CPU. PSNR and SSIM compare with the truth's colour from <b>{}&times;{} rays per "
+             "pixel</b> (--truth-spp {}), uv and coverage with its pixel-centre ray.</p>\n",
              html_escape(result.renderer),
              spec.backend == SweepBackend::gpu
                  ? " (ms per frame: the draw, uploads and the read-back)"
-                 : "")
+                 : "",
+             spec.truth_spp, spec.truth_spp, spec.truth_spp)
       << summary_table(summary) << "<h2 id=\"frontier\">Cost and quality</h2>\n"
       << "<p>Mean uv error against mean technique fetches per pixel. Filled markers, joined by "
       << "the line, are the Pareto frontier: no other variant is both cheaper and more "
@@ -537,6 +592,7 @@ void write_report(const std::filesystem::path& out_dir, const SweepSpec& spec,
                   const SweepResult& result) {
     write_text(out_dir / "results.csv", results_csv(result.rows));
     write_text(out_dir / "results.json", results_json(spec, result).dump(2) + "\n");
+    write_text(out_dir / "animations.csv", animations_csv(spec, result));
     write_text(out_dir / "report" / "index.html", report_html(spec, result));
 }
 

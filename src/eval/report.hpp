@@ -1,6 +1,7 @@
 // The outputs of `parallax compare` from a finished sweep (docs/compare.md): results.csv (one
-// row per technique frame), results.json (the sweep spec, the rows and the per-variant
-// summary) and report/index.html, a self-contained page (inline CSS and SVG, no scripts, only
+// row per technique frame), animations.csv (one row per orbit animation: its shimmer),
+// results.json (the sweep spec, the rows, the per-variant summary and the animations) and
+// report/index.html, a self-contained page (inline CSS and SVG, no scripts, only
 // relative links to the sweep's own images and animations).
 #pragma once
 
@@ -37,13 +38,15 @@ struct VariantSummary {
 // Sorted by mean uv error, best first.
 std::vector<VariantSummary> summarize(const std::vector<SweepRow>& rows);
 
-// Writes out_dir/results.csv, out_dir/results.json and out_dir/report/index.html, each
+// Writes out_dir/results.csv, animations.csv, results.json and report/index.html, each
 // atomically; the images and animations the sweep wrote into out_dir/report/ must be there.
 void write_report(const std::filesystem::path& out_dir, const SweepSpec& spec,
                   const SweepResult& result);
 
 // The parts, for tests and other front ends.
 std::string results_csv(const std::vector<SweepRow>& rows);
+// One row per orbit animation: its mean frame change and shimmer (src/eval/shimmer.hpp).
+std::string animations_csv(const SweepSpec& spec, const SweepResult& result);
 nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result);
 std::string report_html(const SweepSpec& spec, const SweepResult& result);
 

@@ -18,6 +18,7 @@
 #include "cpu/cpu_renderer.hpp"
 #include "cpu/frame_io.hpp"
 #include "eval/heatmap.hpp"
+#include "eval/shimmer.hpp"
 #include "gpu/gpu_renderer.hpp"
 #include "truth/truth_renderer.hpp"
 
@@ -214,10 +215,12 @@ std::vector<SweepVariant> representative_variants(const SweepSpec& spec,
     return chosen;
 }
 
-// The orbit: frame i of n looks from yaw + swing * sin(2 pi i / n).
+// The orbit: frame i of n looks from yaw + swing * sin(2 pi i / n). Returns the frames as
+// written (display-encoded), for the shimmer metric.
 template <class Render>
-void render_orbit(Scene& scene, const SweepSpec& spec, const std::filesystem::path& file,
-                  const std::string& label, ProgressLine& progress, Render render) {
+std::vector<ImageF> render_orbit(Scene& scene, const SweepSpec& spec,
+                                 const std::filesystem::path& file, const std::string& label,
+                                 ProgressLine& progress, Render render) {
     std::vector<ImageF> frames;
     for (int i = 0; i < spec.animation_frames; ++i) {
         progress.step(fmt::format("animation {} frame {}", label, i + 1));
@@ -227,6 +230,7 @@ void render_orbit(Scene& scene, const SweepSpec& spec, const std::filesystem::pa
         frames.push_back(color_for_display(render(scene)));
     }
     save_animated_webp(file, frames, kAnimationFrameMs);
+    return frames;
 }
 
 void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& spec,
@@ -236,16 +240,19 @@ void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& s
     scene.description.width = spec.animation_width;
     scene.description.height = spec.animation_height;
     scene.description.camera.pitch_deg = kShowcaseElevation;
-    render_orbit(scene, spec, anim_dir / "truth.webp", "truth", progress,
-                 [&](const Scene& s) { return render_truth(s, truth); });
-    result.animations.push_back({"truth", "", "truth.webp"});
+    const std::vector<ImageF> truth_frames =
+        render_orbit(scene, spec, anim_dir / "truth.webp", "truth", progress,
+                     [&](const Scene& s) { return render_truth(s, truth, {spec.truth_spp}); });
+    result.animations.push_back({"truth", "", "truth.webp", mean_frame_change(truth_frames), 0.0});
     for (const SweepVariant& v : representative_variants(spec, variants)) {
         set_variant(scene.description, v);
         const std::string file = variant_stem(v) + ".webp";
         const std::string name = technique_info(v.technique).name;
-        render_orbit(scene, spec, anim_dir / file, variant_name(name, v.parameter), progress,
-                     [&](const Scene& s) { return renderer.render(s); });
-        result.animations.push_back({name, v.parameter, file});
+        const std::vector<ImageF> frames =
+            render_orbit(scene, spec, anim_dir / file, variant_name(name, v.parameter), progress,
+                         [&](const Scene& s) { return renderer.render(s); });
+        result.animations.push_back(
+            {name, v.parameter, file, mean_frame_change(frames), shimmer(frames, truth_frames)});
     }
 }
 
@@ -258,7 +265,7 @@ const char* backend_name(SweepBackend backend) {
 SweepSpec quick_sweep() {
     SweepSpec s;
     s.techniques = shared_techniques();
-    s.materials = {"bricks", "spikes"};
+    s.materials = {"bricks", "spikes", "grates"};
     s.meshes = {"plane", "sphere"};
     s.elevations = {90, 60, 30, 15, 5};
     s.layers = {8, 32};
@@ -267,6 +274,9 @@ SweepSpec quick_sweep() {
     s.height = 180;
     s.material_size = 128;
     s.animation_frames = 24;
+    // 2 x 2 rays: 2.5x the 1-ray truth frame's time, within 35-43 dB PSNR of 8 x 8 on the
+    // quick materials (docs/truth.md has the tables).
+    s.truth_spp = 2;
     // A table that bakes in seconds (the default takes ~40 s per material on 2 cores).
     s.vdm_layout.size = 64;
     s.vdm_layout.azimuth_count = 16;
@@ -287,6 +297,9 @@ SweepSpec full_sweep() {
     s.height = 360;
     s.material_size = 256;
     s.animation_frames = 48;
+    // 3 x 3 rays: 4.5x the 1-ray time, within 42-49 dB of 8 x 8: the reference's own error
+    // stays under 2 % of the techniques' (22-25 dB against it).
+    s.truth_spp = 3;
     return s;
 }
 
@@ -331,6 +344,10 @@ void validate(const SweepSpec& s) {
     if (!(std::isfinite(s.distance) && s.distance > 0.0f)) {
         throw Error(fmt::format("--distance: expected a positive number, got {:g}", s.distance));
     }
+    if (s.truth_spp < 1 || s.truth_spp > kMaxTruthSpp) {
+        throw Error(fmt::format("--truth-spp: expected an integer in [1, {}], got {}", kMaxTruthSpp,
+                                s.truth_spp));
+    }
     if (s.animation_frames < 0 || s.animation_frames > kMaxAnimationFrames) {
         throw Error(fmt::format("--animation-frames: expected an integer in [0, {}], got {}",
                                 kMaxAnimationFrames, s.animation_frames));
@@ -358,6 +375,7 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
             {"animation_frames", s.animation_frames},
             {"animation_size", {s.animation_width, s.animation_height}},
             {"backend", backend_name(s.backend)},
+            {"truth_spp", s.truth_spp},
             {"vdm_table",
              {{"size", s.vdm_layout.size},
               {"polar_count", s.vdm_layout.polar_count},
@@ -444,14 +462,15 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                 const std::string stem = view_stem(material, mesh, elevation);
                 scene.description = view_description(spec, material, mesh, elevation);
                 progress.step("truth " + view);
-                const Frame truth_frame = render_truth(scene, truth);
+                const TruthRenderOptions truth_render{spec.truth_spp};
+                const Frame truth_frame = render_truth(scene, truth, truth_render);
                 const std::string truth_image = stem + "_truth.png";
                 save_png(image_dir / truth_image, color_for_display(truth_frame));
                 Frame shadowed_truth;  // shadow rays in the colour, for the "shadows" variants
                 const std::string shadowed_truth_image = stem + "_truth_shadows.png";
                 if (any_shadows) {
                     scene.description.shadows = true;
-                    shadowed_truth = render_truth(scene, truth);
+                    shadowed_truth = render_truth(scene, truth, truth_render);
                     scene.description.shadows = false;
                     save_png(image_dir / shadowed_truth_image, color_for_display(shadowed_truth));
                 }
@@ -472,7 +491,8 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                                                 texels, &errors),
                                  stem + "_" + variant_stem(v) + ".png",
                                  v.shadows ? shadowed_truth_image : truth_image,
-                                 stem + "_" + variant_stem(v) + "_heat.png"};
+                                 stem + "_" + variant_stem(v) + "_heat.png",
+                                 spec.truth_spp};
                     save_png(image_dir / row.image, color_for_display(frame));
                     save_png(image_dir / row.heatmap_image, uv_error_heatmap(errors));
                     result.rows.push_back(std::move(row));

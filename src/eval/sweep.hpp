@@ -44,6 +44,10 @@ struct SweepSpec {
     int animation_width = 240;
     int animation_height = 135;
     SweepBackend backend = SweepBackend::cpu;  // technique frames and their animations
+    // Truth's colour from N x N rays per pixel (TruthRenderOptions::spp) in every truth frame
+    // and the truth animation: what PSNR, SSIM and shimmer compare against. uv, coverage and
+    // shadow metrics use the pixel-centre ray's AOVs whatever N.
+    int truth_spp = 1;
     // vdm's table, one per material, from the cache (baked on the first run): this layout with
     // the sweep's depth scale, and this compression.
     VdmLayout vdm_layout;
@@ -89,6 +93,7 @@ struct SweepRow {
     std::string image;
     std::string truth_image;  // with shadows for a "shadows" variant
     std::string heatmap_image;
+    int truth_spp = 1;  // SweepSpec::truth_spp of the truth frame the colour was compared with
 };
 
 // An orbit animation of the showcase scene, a file in the report's anim/ folder.
@@ -96,6 +101,10 @@ struct SweepAnimation {
     std::string technique;  // registry name, or "truth"
     std::string parameter;
     std::string file;
+    // src/eval/shimmer.hpp, display-encoded units: the animation's mean frame-to-frame change,
+    // and that minus the truth animation's (0 for the truth itself).
+    double mean_frame_change = 0.0;
+    double shimmer = 0.0;
 };
 
 struct SweepResult {

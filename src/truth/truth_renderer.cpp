@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "cpu/coarse_surface.hpp"
 #include "cpu/cpu_renderer.hpp"
@@ -33,9 +35,10 @@ class PixelRays {
 
     glm::vec3 eye() const { return eye_; }
 
-    glm::vec3 direction(int x, int y) const {
-        const glm::dvec2 ndc((double(x) + 0.5) / width_ * 2.0 - 1.0,
-                             1.0 - (double(y) + 0.5) / height_ * 2.0);
+    // Through `point`, in pixels from the frame's top-left corner: (x + 0.5, y + 0.5) is the
+    // centre of pixel (x, y).
+    glm::vec3 direction(glm::dvec2 point) const {
+        const glm::dvec2 ndc(point.x / width_ * 2.0 - 1.0, 1.0 - point.y / height_ * 2.0);
         const glm::dvec4 near_point = inverse_ * glm::dvec4(ndc, -1.0, 1.0);
         const glm::dvec4 far_point = inverse_ * glm::dvec4(ndc, 1.0, 1.0);
         return glm::vec3(glm::normalize(glm::dvec3(far_point) / far_point.w -
@@ -109,10 +112,13 @@ bool occluded(RTCScene scene, const Light& light, glm::vec3 point, const glm::ve
 }
 
 // Shading of a hit on micro-triangle `primitive` at Embree's barycentrics (u, v): the base frame
-// and uv there, the same shading as every technique, with the shadow ray's answer.
+// and uv there, the same shading as every technique, with the shadow ray's answer. Without
+// `trace_shadow` no shadow ray is traced and the point counts as lit (for rays that only add to
+// the colour of a frame without shadows in it).
 CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScene rtc_scene,
                        shader::sampler2D material, const shader::ShadingInputs& shading,
-                       glm::vec3 eye, std::uint32_t primitive, float u, float v, float lod) {
+                       glm::vec3 eye, std::uint32_t primitive, float u, float v, float lod,
+                       bool trace_shadow) {
     const Varyings base = truth.mesh.base_varyings(primitive, u, v);
     glm::vec3 corner[3];
     micro_triangle(truth.mesh, primitive, corner);
@@ -129,7 +135,8 @@ CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCSce
     const glm::vec3 to_eye = eye - point;
     const float eye_distance = glm::length(to_eye);
     const Light& light = scene.description.light;
-    const bool shadowed = occluded(rtc_scene, light, point, corner, to_eye / eye_distance);
+    const bool shadowed =
+        trace_shadow && occluded(rtc_scene, light, point, corner, to_eye / eye_distance);
 
     shader::ShadingInputs s = shading;
     s.view_ts = to_tangent_space(frame, to_eye / eye_distance);
@@ -142,9 +149,72 @@ CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCSce
     return {color, base.uv, eye_distance, 0, shadowed, shading_fetches};
 }
 
+// Everything a frame's rays share.
+struct TruthPass {
+    const Scene& scene;
+    const TruthScene::Impl& truth;
+    RTCScene rtc_scene;
+    shader::sampler2D material;
+    shader::ShadingInputs shading;
+    PixelRays rays;
+};
+
+// The primary ray through `point` (pixels, as PixelRays::direction); false on a miss.
+bool trace_primary(const TruthPass& pass, glm::dvec2 point, RTCRayHit& ray) {
+    const glm::vec3 direction = pass.rays.direction(point);
+    ray.ray.org_x = pass.rays.eye().x;
+    ray.ray.org_y = pass.rays.eye().y;
+    ray.ray.org_z = pass.rays.eye().z;
+    ray.ray.dir_x = direction.x;
+    ray.ray.dir_y = direction.y;
+    ray.ray.dir_z = direction.z;
+    ray.ray.tnear = pass.rays.near_distance(direction);
+    ray.ray.tfar = std::numeric_limits<float>::infinity();
+    ray.ray.time = 0.0f;
+    ray.ray.mask = ~0u;
+    ray.ray.id = 0;
+    ray.ray.flags = 0;
+    ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(pass.rtc_scene, &context, &ray);
+    return ray.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+CoveredPixel shade(const TruthPass& pass, const RTCRayHit& ray, float lod, bool trace_shadow) {
+    return shade_hit(pass.scene, pass.truth, pass.rtc_scene, pass.material, pass.shading,
+                     pass.rays.eye(), ray.hit.primID, ray.hit.u, ray.hit.v, lod, trace_shadow);
+}
+
+// The antialiased colour of pixel (x, y), linear: the mean over spp x spp rays, one through the
+// centre of each cell of an spp x spp grid over the pixel (a fixed pattern: no noise, so the
+// same view gives the same frame), each hit shaded at level 0 (the rays sample the footprint
+// themselves; a blurred texture would be filtered twice), each miss the background colour.
+// Shadow rays only when the colour has shadows in it.
+glm::vec3 antialiased_color(const TruthPass& pass, int x, int y, int spp,
+                            std::int64_t& shading_fetches) {
+    glm::vec3 sum(0.0f);
+    for (int j = 0; j < spp; ++j) {
+        for (int i = 0; i < spp; ++i) {
+            const glm::dvec2 point(x + (i + 0.5) / spp, y + (j + 0.5) / spp);
+            RTCRayHit ray;
+            if (!trace_primary(pass, point, ray)) {
+                sum += glm::vec3(kBackground[0], kBackground[1], kBackground[2]);
+                continue;
+            }
+            const CoveredPixel p = shade(pass, ray, 0.0f, pass.scene.description.shadows);
+            sum += p.color;
+            shading_fetches += p.shading_fetches;
+        }
+    }
+    return sum / float(spp * spp);
+}
+
 }  // namespace
 
-void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame) {
+void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame,
+                  const TruthRenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const TruthScene::Impl& t = truth.impl();
     const std::string differences =
@@ -152,11 +222,18 @@ void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame) {
     if (!differences.empty()) {
         throw Error("render_truth: the truth scene was built from another surface: " + differences);
     }
+    const int spp = options.spp;
+    if (spp < 1 || spp > kMaxTruthSpp) {
+        throw Error(fmt::format("render_truth: spp must be an integer in [1, {}], got {}",
+                                kMaxTruthSpp, spp));
+    }
     prepare_frame(frame, scene);
-    const shader::sampler2D material{&scene.texture};
-    const shader::ShadingInputs shading = frame_shading_inputs(scene);
-    const PixelRays rays(scene);
-    const RTCScene rtc_scene = t.bvh.scene();
+    const TruthPass pass{scene,
+                         t,
+                         t.bvh.scene(),
+                         shader::sampler2D{&scene.texture},
+                         frame_shading_inputs(scene),
+                         PixelRays(scene)};
     const int width = scene.description.width;
     std::atomic<std::int64_t> shading_fetches{0};
 
@@ -166,37 +243,23 @@ void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame) {
         for (int y = tile.rect.y0; y < tile.rect.y1; ++y) {
             for (int x = tile.rect.x0; x < tile.rect.x1; ++x) {
                 const std::size_t i = std::size_t(y) * width + x;
-                const glm::vec3 direction = rays.direction(x, y);
+                // The AOVs (and with spp 1 the colour) from the pixel-centre ray.
                 RTCRayHit ray;
-                ray.ray.org_x = rays.eye().x;
-                ray.ray.org_y = rays.eye().y;
-                ray.ray.org_z = rays.eye().z;
-                ray.ray.dir_x = direction.x;
-                ray.ray.dir_y = direction.y;
-                ray.ray.dir_z = direction.z;
-                ray.ray.tnear = rays.near_distance(direction);
-                ray.ray.tfar = std::numeric_limits<float>::infinity();
-                ray.ray.time = 0.0f;
-                ray.ray.mask = ~0u;
-                ray.ray.id = 0;
-                ray.ray.flags = 0;
-                ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-                RTCIntersectContext context;
-                rtcInitIntersectContext(&context);
-                rtcIntersect1(rtc_scene, &context, &ray);
-                if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+                if (!trace_primary(pass, glm::dvec2(x + 0.5, y + 0.5), ray)) {
                     write_background(frame, i);
-                    continue;
+                } else {
+                    // With one ray, truth filters as the technique does: at the coarse
+                    // fragment's footprint LOD where the coarse mesh covers the pixel (level 0
+                    // on the thin outline where only truth does).
+                    const float lod = spp == 1 && tile.fragment(x, y, f) ? f.lod : 0.0f;
+                    const CoveredPixel p = shade(pass, ray, lod, true);
+                    write_covered(frame, i, p);
+                    tile_shading_fetches += spp == 1 ? p.shading_fetches : 0;
                 }
-                // Truth filters as the technique does: at the coarse fragment's footprint LOD
-                // where the coarse mesh covers the pixel (level 0 on the thin outline where only
-                // truth does).
-                const float lod = tile.fragment(x, y, f) ? f.lod : 0.0f;
-                const CoveredPixel p = shade_hit(scene, t, rtc_scene, material, shading, rays.eye(),
-                                                 ray.hit.primID, ray.hit.u, ray.hit.v, lod);
-                write_covered(frame, i, p);
-                tile_shading_fetches += p.shading_fetches;
+                if (spp > 1) {
+                    const glm::vec3 c = antialiased_color(pass, x, y, spp, tile_shading_fetches);
+                    std::copy(&c[0], &c[0] + 3, &frame.color.samples[i * 3]);
+                }
             }
         }
         shading_fetches += tile_shading_fetches;
@@ -206,9 +269,9 @@ void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Frame render_truth(const Scene& scene, const TruthScene& truth) {
+Frame render_truth(const Scene& scene, const TruthScene& truth, const TruthRenderOptions& options) {
     Frame frame;
-    render_truth(scene, truth, frame);
+    render_truth(scene, truth, frame, options);
     return frame;
 }
 

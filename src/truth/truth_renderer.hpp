@@ -2,7 +2,8 @@
 // The base mesh is tessellated into a micro-mesh (at least one vertex per texel by default),
 // each vertex displaced along the interpolated normal by -(1 - D) * depth_scale * uv_scale
 // world units (bilinear D, docs/conventions.md, docs/truth.md), and one primary ray per pixel
-// centre is traced through it, plus a shadow ray from each hit towards the light. Hits are
+// centre is traced through it (plus N x N more for an antialiased colour, TruthRenderOptions),
+// with a shadow ray from each hit towards the light. Hits are
 // shaded with the same shared shading function as every technique, at the hit's uv, so truth
 // and a technique differ only where their intersections (uv, coverage) and shadows differ.
 #pragma once
@@ -40,11 +41,24 @@ class TruthScene {
     std::unique_ptr<Impl> impl_;
 };
 
+// How a truth frame is rendered (as opposed to TruthOptions, which say what surface is built).
+inline constexpr int kMaxTruthSpp = 8;
+struct TruthRenderOptions {
+    // N: the colour is the mean of N x N rays per pixel, one at the centre of each cell of an
+    // N x N grid over the pixel, each hit shaded at mip level 0 (misses: the background). 1:
+    // the pixel-centre ray alone, shaded at the coarse fragment's footprint LOD as a technique
+    // shades. In [1, kMaxTruthSpp]. The AOVs always come from the pixel-centre ray.
+    int spp = 1;
+};
+
 // Renders `scene` (its camera, light and size) against `truth`, which must have been built
-// from a scene with the same material, mesh, uv tiling and depth scale (parallax::Error if not).
-// AOVs as every renderer (fetches = 0: truth fetches only for shading), plus `shadow`. The
-// colour includes the shadows when scene.description.shadows is set.
-void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame);
-Frame render_truth(const Scene& scene, const TruthScene& truth);
+// from a scene with the same material, mesh, uv tiling and depth scale (parallax::Error if not;
+// also for an spp outside [1, kMaxTruthSpp]). AOVs as every renderer (fetches = 0: truth fetches
+// only for shading), plus `shadow`. The colour includes the shadows when
+// scene.description.shadows is set.
+void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame,
+                  const TruthRenderOptions& options = {});
+Frame render_truth(const Scene& scene, const TruthScene& truth,
+                   const TruthRenderOptions& options = {});
 
 }  // namespace parallax

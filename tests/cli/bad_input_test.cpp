@@ -99,6 +99,16 @@ TEST_F(BadInput, MalformedNumbers) {
     EXPECT_NE(fail("--depth-scale nan").err.find("--depth-scale"), std::string::npos);
 }
 
+TEST_F(BadInput, TruthSppOutsideOneToEight) {
+    for (const char* value : {"0", "9", "-1", "2.5", "abc", "3x"}) {
+        const CliResult r = fail(std::string("--technique truth --truth-spp ") + value);
+        EXPECT_NE(
+            r.err.find(std::string("--truth-spp: expected an integer in [1, 8], got ") + value),
+            std::string::npos)
+            << r.err;
+    }
+}
+
 TEST_F(BadInput, OutputFolderMissing) {
     const auto missing = dir / "no" / "such" / "folder" / "out.png";
     const CliResult r = run_cli("render --size 32x16 --out " + missing.string());

@@ -35,9 +35,9 @@ constexpr const char* kChromium = "/usr/bin/chromium";
 // animations. A map, so a test can replace one flag (CLI11 rejects a repeated option).
 using Flags = std::map<std::string, std::string>;
 const Flags kTinySweep = {
-    {"--techniques", "none,pom"}, {"--materials", "bricks"},  {"--meshes", "plane"},
-    {"--elevations", "30"},       {"--layers", "8"},          {"--size", "64x36"},
-    {"--material-size", "32"},    {"--animation-frames", "3"}};
+    {"--techniques", "none,pom"}, {"--materials", "bricks"},   {"--meshes", "plane"},
+    {"--elevations", "30"},       {"--layers", "8"},           {"--size", "64x36"},
+    {"--material-size", "32"},    {"--animation-frames", "3"}, {"--truth-spp", "2"}};
 
 // "compare --flag 'value' ..." with `changes` applied to the tiny sweep; values are quoted
 // for the shell, so an empty value stays an empty argument.
@@ -106,6 +106,49 @@ TEST_F(CompareReport, CsvHasHeaderAndOneRowPerFrame) {
         << lines[0];
     EXPECT_EQ(lines[1].rfind("bricks,plane,30,none,,", 0), 0u) << lines[1];
     EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8,", 0), 0u) << lines[2];
+    // The truth's rays per pixel (per axis) close every row.
+    const auto ends_with = [](const std::string& text, const std::string& tail) {
+        return text.size() >= tail.size() &&
+               text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    EXPECT_TRUE(ends_with(lines[0], ",heatmap_image,truth_spp")) << lines[0];
+    EXPECT_TRUE(ends_with(lines[1], ".png,2")) << lines[1];
+    EXPECT_TRUE(ends_with(lines[2], ".png,2")) << lines[2];
+}
+
+// Shimmer per animation, in animations.csv and results.json: the truth's is 0 by definition,
+// each technique's is its mean frame change minus the truth's (as stored: the JSON and CSV carry
+// the shortest round-trip text of the doubles, so the difference is exact to 1e-15).
+TEST_F(CompareReport, AnimationsCarryTheirShimmer) {
+    const nlohmann::json json = nlohmann::json::parse(read_text(out() / "results.json"));
+    EXPECT_EQ(json["spec"]["truth_spp"], 2);
+    for (const auto& row : json["rows"]) {
+        EXPECT_EQ(row["truth_spp"], 2) << row.dump();
+    }
+    const auto& animations = json["animations"];
+    ASSERT_EQ(animations.size(), 3u);
+    EXPECT_EQ(animations[0]["technique"], "truth");
+    EXPECT_EQ(animations[0]["shimmer"].get<double>(), 0.0);
+    const double truth_change = animations[0]["mean_frame_change"].get<double>();
+    // The camera moves: the truth's frames change, by less than full scale.
+    EXPECT_GT(truth_change, 0.0);
+    EXPECT_LT(truth_change, 1.0);
+    for (const auto& a : animations) {
+        EXPECT_EQ(a["frames"], 3) << a.dump();
+        EXPECT_EQ(a["truth_spp"], 2) << a.dump();
+        EXPECT_NEAR(a["shimmer"].get<double>(), a["mean_frame_change"].get<double>() - truth_change,
+                    1e-15)
+            << a.dump();
+    }
+    const std::vector<std::string> lines = lines_of(read_text(out() / "animations.csv"));
+    ASSERT_EQ(lines.size(), 4u) << "a header and truth, none, pom";
+    EXPECT_EQ(lines[0],
+              "technique,parameter,backend,frames,truth_spp,mean_frame_change,shimmer,file");
+    EXPECT_EQ(lines[1].rfind("truth,,cpu,3,2,", 0), 0u) << lines[1];
+    EXPECT_EQ(lines[3].rfind("pom,layers=8,cpu,3,2,", 0), 0u) << lines[3];
+    const std::string html = read_text(report() / "index.html");
+    EXPECT_NE(html.find("2&times;2 rays per pixel"), std::string::npos);
+    EXPECT_NE(html.find("<th>shimmer</th>"), std::string::npos);
 }
 
 TEST_F(CompareReport, JsonHoldsSpecRowsAndExistingFiles) {
@@ -284,6 +327,16 @@ TEST_F(CompareBadInput, ElevationOutsideTheRange) {
     fail({{"--elevations", "0"}}, "--elevations");
     fail({{"--elevations", "30,100"}}, "--elevations");
     fail({{"--elevations", "30,abc"}}, "--elevations");
+    EXPECT_TRUE(left_behind().empty());
+}
+
+TEST_F(CompareBadInput, TruthSppOutsideOneToEight) {
+    for (const char* value : {"0", "9", "two", "1.5"}) {
+        const std::string err = fail({{"--truth-spp", value}}, "--truth-spp");
+        EXPECT_NE(err.find(std::string("expected an integer in [1, 8], got ") + value),
+                  std::string::npos)
+            << err;
+    }
     EXPECT_TRUE(left_behind().empty());
 }
 
