@@ -37,6 +37,7 @@ struct CompareFlags {
     int animation_frames = 0;
     std::string out_dir = "compare";
     std::string backend = "cpu";
+    std::string truth_spp;
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
     bool has(const char* name) const {
@@ -153,6 +154,8 @@ SweepSpec describe(const CompareFlags& f) {
     if (f.has("--animation-frames"))
         s.animation_frames = f.animation_frames;
     s.backend = parse_backend(f.backend);
+    if (f.has("--truth-spp"))
+        s.truth_spp = parse_truth_spp(f.truth_spp);
     validate(s);
     return s;
 }
@@ -277,6 +280,9 @@ Action add_compare_command(CLI::App& app) {
                          "wrote there are replaced or removed")
             ->capture_default_str());
     add_backend_flag(*compare, flags->backend);
+    add_truth_spp_flag(*compare, flags->truth_spp,
+                       defaults([](const SweepSpec& s) { return std::to_string(s.truth_spp); }));
+    flags->options.push_back(compare->get_option("--truth-spp"));
     return [flags] {
         const SweepSpec spec = describe(*flags);
         OutputFolder folder(flags->out_dir, "compare", "--out-dir");

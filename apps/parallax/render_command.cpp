@@ -20,6 +20,7 @@ struct RenderFlags {
     bool quiet = false;
     std::string backend = "cpu";
     float truth_density = TruthOptions{}.vertices_per_texel;
+    std::string truth_spp = "1";
 };
 
 std::filesystem::path with_extension(const std::string& path, const char* extension) {
@@ -45,6 +46,7 @@ Action add_render_command(CLI::App& app) {
         ->add_option("--truth-density", flags->truth_density,
                      "truth: micro-mesh vertices per texel along u and v (>= 1)")
         ->capture_default_str();
+    add_truth_spp_flag(*render, flags->truth_spp, " (default: 1)");
     return [flags] {
         const SceneDescription description = flags->scene.describe();
         const ProtectedInputs inputs = flags->scene.inputs(description);
@@ -63,6 +65,7 @@ Action add_render_command(CLI::App& app) {
             throw Error("--truth-density: expected a number in [1, 8], got " +
                         std::to_string(flags->truth_density));
         }
+        const TruthRenderOptions truth_render{parse_truth_spp(flags->truth_spp)};
         // The three files are one set, staged before the work so that an unwritable folder
         // fails first, and committed together: a failure keeps the previous frame's set whole.
         StagedFiles staged(Replace::existing, inputs);
@@ -70,7 +73,8 @@ Action add_render_command(CLI::App& app) {
         Scene scene = build_scene(description);
         VdmSourceOptions vdm;
         vdm.table_file = flags->scene.vdm_table;
-        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density}, vdm);
+        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density}, vdm,
+                               truth_render);
         renderer.attach_table(scene);
         const Frame frame = renderer.render(scene);
         write_staged_frame(staged, temporaries, scene, frame, outputs);
