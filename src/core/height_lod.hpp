@@ -20,8 +20,12 @@ struct HeightLodInfo {
     const char* description;  // one line
 };
 
-// The policy of scenes, of the CLI's --height-lod and of compare's presets.
-inline constexpr HeightLod kDefaultHeightLod = HeightLod::major;
+// The policy of scenes, of the CLI's --height-lod and of compare's presets: level 0, chosen by
+// measurement against the exact, antialiased truth (docs/compare.md, "The height level of
+// detail"): POM with 128 layers on `grates` at 15° and 30° has 10-31x lower mean uv error than
+// at the footprint's level (`major`), a higher PSNR, the shimmer closest to the truth's, and
+// fewer fetches (a blurred field lets the march run deeper).
+inline constexpr HeightLod kDefaultHeightLod = HeightLod::level0;
 
 std::span<const HeightLodInfo> all_height_lods();
 const HeightLodInfo& height_lod_info(HeightLod policy);

@@ -83,17 +83,17 @@ TEST(RenderOutputs, HeightLodIsRecordedAndReproduced) {
     TempDir dir;
     const std::string common =
         "render --technique pom --size 48x32 --camera 20,12,2.5 --material-size 64 --out ";
-    ASSERT_EQ(run_cli(common + (dir / "major.png").string()).exit_code, 0);
-    const CliResult r = run_cli(common + (dir / "level0.png").string() + " --height-lod level0");
+    ASSERT_EQ(run_cli(common + (dir / "level0.png").string()).exit_code, 0);  // the default
+    const CliResult r = run_cli(common + (dir / "major.png").string() + " --height-lod major");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(read_text(dir / "level0.png"), read_text(dir / "major.png"));
-    const auto sidecar = nlohmann::json::parse(read_text(dir / "level0.json"));
-    EXPECT_EQ(sidecar["scene"]["height_lod"], "level0");
-    ASSERT_EQ(run_cli("render --scene " + (dir / "level0.json").string() + " --out " +
+    const auto sidecar = nlohmann::json::parse(read_text(dir / "major.json"));
+    EXPECT_EQ(sidecar["scene"]["height_lod"], "major");
+    ASSERT_EQ(run_cli("render --scene " + (dir / "major.json").string() + " --out " +
                       (dir / "again.png").string())
                   .exit_code,
               0);
-    EXPECT_EQ(read_text(dir / "level0.png"), read_text(dir / "again.png"));
+    EXPECT_EQ(read_text(dir / "major.png"), read_text(dir / "again.png"));
 }
 
 TEST(Cli, TechniquesListsTheRegistry) {

@@ -34,6 +34,9 @@ SceneDescription pom_scene(const std::string& mesh, float pitch) {
     d.height = 180;
     d.camera.pitch_deg = pitch;
     d.min_layers = d.max_layers = 32;  // the performance goal's setting
+    // The reference's texture() takes its level from the footprint, as `major` does; at our
+    // default (level 0) the two fetch from different levels everywhere, by design.
+    d.height_lod = HeightLod::major;
     return d;
 }
 

@@ -79,18 +79,17 @@ std::int64_t count(const std::vector<std::uint8_t>& flags) {
 
 TEST(VdmRender, PlaneMatchesTruth) {
     // Measured (texels, mean uv error vs the exact truth): vdm 0.129 / 0.077 / 0.248 at pitch
-    // 35 / 60 / 15, pom (32 layers) 0.147 / 0.015 / 0.848. The limits leave ~20-30% for bake
-    // changes. vdm must also beat pom at the lower views, where pom's layer sampling misses; at
-    // 60° pom's 32 layers are finer than vdm's 8 polar samples interpolate. (The bake's micro-
-    // mesh has its vertices on the table texels' corners, so it flattens the bricks' one-texel
-    // features that truth now traces exactly: at two vertices per texel vdm measures 0.086 /
-    // 0.048 / 0.149, at four times the bake's cost.) Coverage: the plane's own border is a
-    // silhouette truth has (the displaced edge lies lower) and neither technique knows (the
-    // base is flat there), so vdm may miss it no more than pom does.
+    // 35 / 60 / 15; the limits leave ~20-30% for bake changes. (The bake's micro-mesh has its
+    // vertices on the table texels' corners, so it flattens the bricks' one-texel features that
+    // truth traces exactly: at two vertices per texel vdm measures 0.086 / 0.048 / 0.149, at
+    // four times the bake's cost.) pom with 32 layers at its default height level (level 0)
+    // measures 0.011 / 0.002 / 0.044 here: it is printed, not asserted against, since vdm
+    // no longer beats it on this plane. Coverage: the plane's own border is a silhouette truth
+    // has (the displaced edge lies lower) and neither technique knows (the base is flat there),
+    // so vdm may miss it no more than pom does.
     const struct {
         float pitch, uv_mean;
-        bool beats_pom;
-    } cases[] = {{35.0f, 0.16f, true}, {60.0f, 0.10f, false}, {15.0f, 0.30f, true}};
+    } cases[] = {{35.0f, 0.16f}, {60.0f, 0.10f}, {15.0f, 0.30f}};
     for (const auto& c : cases) {
         SceneDescription d = base_scene("plane");
         d.camera.pitch_deg = c.pitch;
@@ -102,9 +101,6 @@ TEST(VdmRender, PlaneMatchesTruth) {
             c.pitch, vdm.metrics.uv_mean, pom.metrics.uv_mean, vdm.metrics.coverage_mismatch,
             pom.metrics.coverage_mismatch);
         EXPECT_LE(vdm.metrics.uv_mean, c.uv_mean) << c.pitch;
-        if (c.beats_pom) {
-            EXPECT_LT(vdm.metrics.uv_mean, pom.metrics.uv_mean) << c.pitch;
-        }
         EXPECT_LE(vdm.metrics.coverage_mismatch, pom.metrics.coverage_mismatch + 1e-3) << c.pitch;
     }
 }

@@ -108,7 +108,7 @@ TEST_F(CompareReport, CsvHasHeaderAndOneRowPerFrame) {
         << lines[0];
     // none fetches no heights: no policy; pom's is the default, not named in its parameter.
     EXPECT_EQ(lines[1].rfind("bricks,plane,30,none,,,", 0), 0u) << lines[1];
-    EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8,major,", 0), 0u) << lines[2];
+    EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8,level0,", 0), 0u) << lines[2];
     // The truth's rays per pixel (per axis) close every row.
     const auto ends_with = [](const std::string& text, const std::string& tail) {
         return text.size() >= tail.size() &&
