@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
 
 namespace parallax {
@@ -46,7 +48,48 @@ float edge(glm::vec2 a, glm::vec2 b, glm::vec2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
 
+// The edge test of `covers` in integer type I: exact as long as products of coordinate
+// differences fit.
+template <class I>
+bool covers_exactly(const ScreenTriangle& t, std::int64_t px, std::int64_t py) {
+    const auto edge_function = [&](int a, int b, I qx, I qy) {
+        return I(t.fixed[b][0] - t.fixed[a][0]) * (qy - I(t.fixed[a][1])) -
+               I(t.fixed[b][1] - t.fixed[a][1]) * (qx - I(t.fixed[a][0]));
+    };
+    const I area = edge_function(0, 1, I(t.fixed[2][0]), I(t.fixed[2][1]));
+    const int sign = area > 0 ? 1 : -1;  // orient every edge so the inside is positive
+    for (int i = 0; i < 3; ++i) {
+        const int a = i;
+        const int b = (i + 1) % 3;
+        const I e = edge_function(a, b, I(px), I(py)) * sign;
+        if (e > 0) {
+            continue;
+        }
+        const std::int64_t dx = (t.fixed[b][0] - t.fixed[a][0]) * sign;
+        const std::int64_t dy = (t.fixed[b][1] - t.fixed[a][1]) * sign;
+        const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+        if (e < 0 || !top_left) {
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace
+
+bool covers(const ScreenTriangle& t, int x, int y) {
+    constexpr std::int64_t kHalf = std::int64_t(1) << (kSubpixelBits - 1);
+    const std::int64_t px = (std::int64_t(x) << kSubpixelBits) + kHalf;
+    const std::int64_t py = (std::int64_t(y) << kSubpixelBits) + kHalf;
+    // Differences of coordinates under 2^30 multiply within int64; farther vertices (a
+    // triangle reaching far off screen) take the 128-bit path.
+    constexpr std::int64_t kSmall = std::int64_t(1) << 29;
+    bool small = true;
+    for (int i = 0; i < 3; ++i) {
+        small = small && std::llabs(t.fixed[i][0]) < kSmall && std::llabs(t.fixed[i][1]) < kSmall;
+    }
+    return small ? covers_exactly<std::int64_t>(t, px, py) : covers_exactly<Int128>(t, px, py);
+}
 
 glm::vec3 screen_weights(const ScreenTriangle& t, glm::vec2 p) {
     return glm::vec3(edge(t.screen[1], t.screen[2], p), edge(t.screen[2], t.screen[0], p),
@@ -77,10 +120,10 @@ void rasterize_tile(const std::vector<ScreenTriangle>& triangles, const std::vec
         const int y1 = int(std::min(float(rect.y1 - 1), std::floor(hi.y - 0.5f)));
         for (int y = y0; y <= y1; ++y) {
             for (int x = x0; x <= x1; ++x) {
-                const glm::vec3 b = screen_weights(t, glm::vec2(float(x) + 0.5f, float(y) + 0.5f));
-                if (b.x < 0.0f || b.y < 0.0f || b.z < 0.0f) {
+                if (!covers(t, x, y)) {
                     continue;
                 }
+                const glm::vec3 b = screen_weights(t, glm::vec2(float(x) + 0.5f, float(y) + 0.5f));
                 const float z = b.x * t.ndc_depth[0] + b.y * t.ndc_depth[1] + b.z * t.ndc_depth[2];
                 const int i = (y - rect.y0) * w + (x - rect.x0);
                 if (z < depth[i] && z <= 1.0f) {
@@ -105,10 +148,10 @@ int covering_triangle_behind(const std::vector<ScreenTriangle>& triangles,
             continue;
         }
         const ScreenTriangle& t = triangles[index];
-        const glm::vec3 b = screen_weights(t, centre);
-        if (b.x < 0.0f || b.y < 0.0f || b.z < 0.0f) {
+        if (!covers(t, x, y)) {
             continue;
         }
+        const glm::vec3 b = screen_weights(t, centre);
         const float z = b.x * t.ndc_depth[0] + b.y * t.ndc_depth[1] + b.z * t.ndc_depth[2];
         const bool behind = z > front_depth || (z == front_depth && after_front);
         if (behind && z < nearest && z <= 1.0f) {

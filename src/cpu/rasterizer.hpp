@@ -33,8 +33,15 @@ glm::vec3 screen_weights(const ScreenTriangle& t, glm::vec2 p);
 // Perspective-correct attribute weights from screen weights (weights_i / w_i, renormalised).
 glm::vec3 perspective_weights(const ScreenTriangle& t, glm::vec3 screen);
 
+// Whether t covers the centre of pixel (x, y): the edge functions of the snapped vertices,
+// exact in integers, with the top-left rule for a centre exactly on an edge (on the edge's
+// inside-positive orientation, an edge going up the screen, or a horizontal one going right,
+// owns its points). Triangles sharing an edge see it with opposite orientations, so each pixel
+// centre on it is covered by exactly one of them: no gaps and no double coverage (GL 4.5
+// section 14.6.1).
+bool covers(const ScreenTriangle& t, int x, int y);
+
 // Nearest covering triangle per pixel of `rect`, row-major within the rect; -1 where none.
-// Coverage is tested at pixel centres with inclusive edges, so shared edges leave no gaps.
 void rasterize_tile(const std::vector<ScreenTriangle>& triangles, const std::vector<int>& bin,
                     const TileRect& rect, std::vector<int>& visible);
 

@@ -65,13 +65,23 @@ void emit(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int wid
     ScreenTriangle t;
     const ClipVertex* v[3] = {&a, &b, &c};
     glm::vec2 ndc[3];
+    constexpr double kSubpixels = double(1 << kSubpixelBits);
     for (int i = 0; i < 3; ++i) {
         const glm::vec4& p = v[i]->clip;
         t.inv_w[i] = 1.0f / p.w;
         ndc[i] = glm::vec2(p.x, p.y) * t.inv_w[i];
         t.ndc_depth[i] = p.z * t.inv_w[i];
-        t.screen[i] = glm::vec2((ndc[i].x * 0.5f + 0.5f) * float(width),
-                                (0.5f - ndc[i].y * 0.5f) * float(height));
+        const glm::dvec2 screen((double(ndc[i].x) * 0.5 + 0.5) * width,
+                                (0.5 - double(ndc[i].y) * 0.5) * height);
+        // Beyond 2^40 pixels (a vertex a hair in front of the near plane) the triangle is not
+        // drawable in float anyway; finite coordinates below that snap exactly.
+        if (!(std::fabs(screen.x) < 0x1p40 && std::fabs(screen.y) < 0x1p40)) {
+            return;
+        }
+        for (int axis = 0; axis < 2; ++axis) {
+            t.fixed[i][axis] = std::llround(screen[axis] * kSubpixels);
+        }
+        t.screen[i] = glm::vec2(screen);
         t.varyings[i] = v[i]->varyings;
     }
     const glm::vec2 e1 = ndc[1] - ndc[0];
@@ -82,7 +92,10 @@ void emit(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int wid
     const glm::vec2 s1 = t.screen[1] - t.screen[0];
     const glm::vec2 s2 = t.screen[2] - t.screen[0];
     const float area2 = s1.x * s2.y - s1.y * s2.x;  // negative: y points down on the screen
-    if (!(std::fabs(area2) > 1e-12f) || !std::isfinite(area2)) {
+    const Int128 fixed_area2 =
+        Int128(t.fixed[1][0] - t.fixed[0][0]) * (t.fixed[2][1] - t.fixed[0][1]) -
+        Int128(t.fixed[1][1] - t.fixed[0][1]) * (t.fixed[2][0] - t.fixed[0][0]);
+    if (fixed_area2 == 0 || !(std::fabs(area2) > 1e-12f) || !std::isfinite(area2)) {
         return;
     }
     t.inv_area2 = 1.0f / area2;

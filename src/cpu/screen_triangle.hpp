@@ -2,6 +2,8 @@
 // clipped against the near plane in clip space, projected to the screen, back faces culled.
 #pragma once
 
+#include <cstdint>
+
 #include <vector>
 
 #include "core/glm_config.hpp"
@@ -23,11 +25,21 @@ Varyings mix(const Varyings& a, const Varyings& b, float t);
 // a * wa + b * wb + c * wc, for barycentric weights.
 Varyings blend(const Varyings& a, const Varyings& b, const Varyings& c, glm::vec3 weights);
 
+// Screen positions are snapped to 1/256 pixel, as GL rasterizers snap to sub-pixel precision,
+// so that coverage can be decided exactly in integers (rasterizer.hpp, covers).
+inline constexpr int kSubpixelBits = 8;
+// Products of two snapped coordinates of a far off-screen vertex exceed 64 bits; g++ and clang
+// have a 128-bit integer (__extension__: it is not ISO C++).
+__extension__ typedef __int128 Int128;
+
 struct ScreenTriangle {
-    glm::vec2
-        screen[3];       // pixels, x right, y down; pixel (i, j) has its centre at (i + .5, j + .5)
-    float ndc_depth[3];  // z / w in [-1, 1]
-    float inv_w[3];      // 1 / w, for perspective-correct weights
+    // Pixels, x right, y down; pixel (i, j) has its centre at (i + .5, j + .5). Interpolation
+    // uses these, coverage the snapped `fixed` positions, as GL rasterizers (llvmpipe's among
+    // them) snap for coverage but set up attribute interpolation in float.
+    glm::vec2 screen[3];
+    std::int64_t fixed[3][2];  // the same, rounded to 1/2^kSubpixelBits pixel
+    float ndc_depth[3];        // z / w in [-1, 1]
+    float inv_w[3];            // 1 / w, for perspective-correct weights
     Varyings varyings[3];
     float inv_area2;      // 1 / (twice the signed screen area)
     int source_triangle;  // index in the mesh
