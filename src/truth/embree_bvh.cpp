@@ -1,5 +1,7 @@
 #include "truth/embree_bvh.hpp"
 
+#include <limits>
+
 #include "core/error.hpp"
 
 namespace parallax {
@@ -78,6 +80,32 @@ EmbreeBvh::EmbreeBvh(const MicroMesh& mesh) {
 EmbreeBvh::~EmbreeBvh() {
     rtcReleaseScene(scene_);
     rtcReleaseDevice(device_);
+}
+
+RTCRayHit make_ray_hit(glm::vec3 origin, glm::vec3 direction, float tnear) {
+    RTCRayHit ray;
+    ray.ray.org_x = origin.x;
+    ray.ray.org_y = origin.y;
+    ray.ray.org_z = origin.z;
+    ray.ray.dir_x = direction.x;
+    ray.ray.dir_y = direction.y;
+    ray.ray.dir_z = direction.z;
+    ray.ray.tnear = tnear;
+    ray.ray.tfar = std::numeric_limits<float>::infinity();
+    ray.ray.time = 0.0f;
+    ray.ray.mask = ~0u;
+    ray.ray.id = 0;
+    ray.ray.flags = 0;
+    ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return ray;
+}
+
+bool intersect(RTCScene scene, RTCRayHit& ray) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(scene, &context, &ray);
+    return ray.hit.geomID != RTC_INVALID_GEOMETRY_ID;
 }
 
 }  // namespace parallax

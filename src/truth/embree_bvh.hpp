@@ -13,6 +13,12 @@
 
 namespace parallax {
 
+// A ray from `origin` along `direction` over [tnear, infinity), with no hit yet: what
+// rtcIntersect1 takes.
+RTCRayHit make_ray_hit(glm::vec3 origin, glm::vec3 direction, float tnear);
+// Intersects `ray` with `scene`; false on a miss.
+bool intersect(RTCScene scene, RTCRayHit& ray);
+
 class EmbreeBvh {
   public:
     // `mesh` must outlive this: Embree reads its buffers in place.

@@ -116,25 +116,28 @@ bool occluded(RTCScene scene, const Light& light, glm::vec3 point, const glm::ve
 // The point of the displaced surface that the ray from `eye` along `direction` hits on
 // micro-triangle `primitive` at Embree's barycentrics (u, v) and distance t: on a face, the
 // exact hit next to it where Newton's method finds one (exact_hit.hpp), else the micro-hit.
-MicroMesh::BasePoint surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::vec3 eye,
-                                 glm::vec3 direction, std::uint32_t primitive, float u, float v,
-                                 float t, glm::vec3& point) {
+struct SurfaceHit {
+    MicroMesh::BasePoint base;  // where on the base mesh
+    glm::vec3 point;            // world space
+};
+
+SurfaceHit surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::vec3 eye,
+                       glm::vec3 direction, std::uint32_t primitive, float u, float v, float t) {
     const MicroMesh& m = truth.mesh;
-    MicroMesh::BasePoint base = m.base_point(primitive, u, v);
-    point = eye + direction * t;
+    SurfaceHit hit{m.base_point(primitive, u, v), eye + direction * t};
     if (std::int64_t(primitive) >= m.face_triangle_count()) {
-        return base;  // a crease wall: flat by definition
+        return hit;  // a crease wall: flat by definition
     }
-    const glm::uvec3& corners = m.base_triangles[base.triangle];
+    const glm::uvec3& corners = m.base_triangles[hit.base.triangle];
     const std::optional<SurfacePoint> exact = exact_surface_hit(
         m.base_vertices[corners[0]], m.base_vertices[corners[1]], m.base_vertices[corners[2]],
         scene.texture, scene.description.depth_scale, glm::dvec3(eye), glm::dvec3(direction),
-        {glm::dvec3(base.weights), double(t)});
+        {glm::dvec3(hit.base.weights), double(t)});
     if (exact) {
-        base.weights = glm::vec3(exact->weights);
-        point = glm::vec3(glm::dvec3(eye) + glm::dvec3(direction) * exact->t);
+        hit.base.weights = glm::vec3(exact->weights);
+        hit.point = glm::vec3(glm::dvec3(eye) + glm::dvec3(direction) * exact->t);
     }
-    return base;
+    return hit;
 }
 
 // Shading of a hit on micro-triangle `primitive` at Embree's barycentrics (u, v) and distance
@@ -147,9 +150,9 @@ CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCSce
                        shader::sampler2D material, const shader::ShadingInputs& shading,
                        glm::vec3 eye, glm::vec3 direction, std::uint32_t primitive, float u,
                        float v, float t, float lod, bool trace_shadow) {
-    glm::vec3 point;
-    const Varyings base = truth.mesh.base_varyings(
-        surface_hit(truth, scene, eye, direction, primitive, u, v, t, point));
+    const SurfaceHit hit = surface_hit(truth, scene, eye, direction, primitive, u, v, t);
+    const Varyings base = truth.mesh.base_varyings(hit.base);
+    const glm::vec3 point = hit.point;
     glm::vec3 corner[3];
     micro_triangle(truth.mesh, primitive, corner);
     const glm::vec3 micro_point = corner[0] * (1.0f - u - v) + corner[1] * u + corner[2] * v;
@@ -192,24 +195,8 @@ struct TruthPass {
 // The primary ray through `point` (pixels, as PixelRays::direction); false on a miss.
 bool trace_primary(const TruthPass& pass, glm::dvec2 point, RTCRayHit& ray) {
     const glm::vec3 direction = pass.rays.direction(point);
-    ray.ray.org_x = pass.rays.eye().x;
-    ray.ray.org_y = pass.rays.eye().y;
-    ray.ray.org_z = pass.rays.eye().z;
-    ray.ray.dir_x = direction.x;
-    ray.ray.dir_y = direction.y;
-    ray.ray.dir_z = direction.z;
-    ray.ray.tnear = pass.rays.near_distance(direction);
-    ray.ray.tfar = std::numeric_limits<float>::infinity();
-    ray.ray.time = 0.0f;
-    ray.ray.mask = ~0u;
-    ray.ray.id = 0;
-    ray.ray.flags = 0;
-    ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    rtcIntersect1(pass.rtc_scene, &context, &ray);
-    return ray.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    ray = make_ray_hit(pass.rays.eye(), direction, pass.rays.near_distance(direction));
+    return intersect(pass.rtc_scene, ray);
 }
 
 CoveredPixel shade(const TruthPass& pass, const RTCRayHit& ray, float lod, bool trace_shadow) {

@@ -25,25 +25,8 @@ int crossings(RTCScene scene, glm::vec3 origin, glm::vec3 direction) {
     int count = 0;
     float tnear = 0.0f;
     for (int guard = 0; guard < 64; ++guard) {
-        RTCRayHit ray;
-        ray.ray.org_x = origin.x;
-        ray.ray.org_y = origin.y;
-        ray.ray.org_z = origin.z;
-        ray.ray.dir_x = direction.x;
-        ray.ray.dir_y = direction.y;
-        ray.ray.dir_z = direction.z;
-        ray.ray.tnear = tnear;
-        ray.ray.tfar = std::numeric_limits<float>::infinity();
-        ray.ray.time = 0.0f;
-        ray.ray.mask = ~0u;
-        ray.ray.id = 0;
-        ray.ray.flags = 0;
-        ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        RTCIntersectContext context;
-        rtcInitIntersectContext(&context);
-        rtcIntersect1(scene, &context, &ray);
-        if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        RTCRayHit ray = make_ray_hit(origin, direction, tnear);
+        if (!intersect(scene, ray)) {
             return count;
         }
         ++count;
