@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
+#include "core/scene_validation.hpp"
 #include "eval/metrics.hpp"
 #include "frame_renderer.hpp"
 #include "truth/truth_renderer.hpp"
@@ -62,7 +63,7 @@ double uv_differs(const PixelErrors& errors, const FrameMetrics& m, float texels
 // error against the truth.
 void bench_reference_pom(GpuRenderer& gpu, SceneDescription description,
                          const std::vector<std::pair<int, int>>& sizes, int frames) {
-    description.technique = Technique::pom;
+    description = with_technique(description, Technique::pom);
     std::printf(
         "# pom vs the reference POM shader (%s, not a technique), layers %d-%d, frames "
         "alternating, median wall ms of %d each\n",
@@ -131,9 +132,12 @@ Action add_bench_command(CLI::App& app) {
     add_backend_flag(*bench, flags->backend);
     bench
         ->add_option("--techniques", flags->techniques,
-                     "Techniques (default: all shader techniques)")
+                     "Techniques, each once (default: all shader techniques)")
         ->delimiter(',');
-    bench->add_option("--sizes", flags->sizes, "Resolutions WxH")
+    bench
+        ->add_option("--sizes", flags->sizes,
+                     "Resolutions WxH, each once, W and H in [1, 16384] and within the memory "
+                     "bound of docs/reliability.md")
         ->delimiter(',')
         ->capture_default_str();
     bench->add_option("--frames", flags->frames, "Frames per measurement (the median is printed)")
@@ -148,16 +152,18 @@ Action add_bench_command(CLI::App& app) {
                         std::to_string(flags->frames));
         }
         std::vector<TechniqueInfo> chosen;
+        for (const Technique t : parse_techniques(flags->techniques, "--techniques")) {
+            chosen.push_back(technique_info(t));
+        }
         if (flags->techniques.empty()) {
             chosen = shader_techniques();
-        } else {
-            for (const std::string& name : flags->techniques) {
-                chosen.push_back(technique_info(technique_from_name(name)));
-            }
         }
         std::vector<std::pair<int, int>> sizes;
         for (const std::string& size : flags->sizes) {
             sizes.push_back(parse_size(size));
+            if (std::count(sizes.begin(), sizes.end(), sizes.back()) > 1) {
+                throw Error("--sizes: '" + size + "' is listed twice (each size is timed once)");
+            }
         }
         if (chosen.empty() || sizes.empty()) {
             throw Error("bench: nothing to time (empty --techniques or --sizes)");
@@ -175,7 +181,15 @@ Action add_bench_command(CLI::App& app) {
         if (flags->reference_pom && !gpu) {
             throw Error("--reference-pom: needs --backend gpu (the reference shader is GLSL only)");
         }
-        SceneDescription description = flags->scene.describe();
+        std::vector<Technique> ids;
+        for (const TechniqueInfo& t : chosen) {
+            ids.push_back(t.id);
+        }
+        const SceneDescription base = flags->scene.describe(ids);
+        for (const auto& [w, h] : sizes) {  // each size against the memory bound, before timing
+            check_frame_memory(w, h, frame_memory_budget(), "--sizes");
+        }
+        SceneDescription description = base;
         std::printf("# %s, %s, height LOD %s, median of %d frames, ms per frame (%s)\n",
                     gpu ? ("gpu (" + gpu_renderer->renderer() + ")").c_str() : "cpu",
                     flags->scene.material.c_str(), height_lod_info(description.height_lod).name,
@@ -189,7 +203,7 @@ Action add_bench_command(CLI::App& app) {
         for (const TechniqueInfo& t : chosen) {
             std::printf("%-18s", t.name);
             for (const auto& [w, h] : sizes) {
-                description.technique = t.id;
+                description = with_technique(base, t.id);
                 description.width = w;
                 description.height = h;
                 Scene scene = build_scene(description);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 
 #include <CLI/CLI.hpp>
 
@@ -41,7 +42,10 @@ struct SceneFlags {
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
     void add_to(CLI::App& app, bool with_technique);
-    SceneDescription describe() const;
+    // The scene, validated (core/scene_validation.hpp). `rendered`: the techniques a command
+    // renders (gallery's and bench's --techniques; empty: the scene's own technique); a flag
+    // or key that none of them reads (--vdm-table, --shadows, "shadows") is an error.
+    SceneDescription describe(std::span<const Technique> rendered = {}) const;
     // Every file the scene is read from: the flags' and those named inside --scene FILE
     // (`description` is describe()'s), so that no output overwrites one of them.
     ProtectedInputs inputs(const SceneDescription& description) const;
@@ -54,6 +58,11 @@ Action add_techniques_command(CLI::App& app);
 Action add_view_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_bake_command(CLI::App& app);
+
+// Technique names (gallery's and bench's --techniques) in order; an unknown or repeated name is
+// an Error naming `flag`.
+std::vector<Technique> parse_techniques(const std::vector<std::string>& names,
+                                        const std::string& flag);
 
 // Throws parallax::Error when `output` is one of `inputs`, lacks the extension, is a folder, or
 // its folder is missing; `flag` names the flag in the message.

@@ -95,19 +95,21 @@ Action add_gallery_command(CLI::App& app) {
             "Folder to write into (created if missing); only files an earlier gallery wrote there "
             "are replaced or removed")
         ->capture_default_str();
-    gallery->add_option("--techniques", flags->techniques, "Techniques to render (default: all)")
+    gallery
+        ->add_option("--techniques", flags->techniques,
+                     "Techniques to render, each once (default: all)")
         ->delimiter(',');
     add_backend_flag(*gallery, flags->backend);
     return [flags] {
-        SceneDescription description = flags->scene.describe();
-        std::vector<const TechniqueInfo*> chosen;
-        if (flags->techniques.empty()) {
+        std::vector<Technique> ids = parse_techniques(flags->techniques, "--techniques");
+        if (ids.empty()) {
             for (const TechniqueInfo& t : all_techniques())
-                chosen.push_back(&t);
-        } else {
-            for (const std::string& name : flags->techniques) {
-                chosen.push_back(&technique_info(technique_from_name(name)));
-            }
+                ids.push_back(t.id);
+        }
+        const SceneDescription description = flags->scene.describe(ids);
+        std::vector<const TechniqueInfo*> chosen;
+        for (const Technique id : ids) {
+            chosen.push_back(&technique_info(id));
         }
         // Checked before any rendering: the folder, every file name in it, the inputs.
         OutputFolder folder(flags->out_dir, "gallery", "--out-dir",
@@ -126,7 +128,7 @@ Action add_gallery_command(CLI::App& app) {
             const TechniqueInfo& t = *chosen[i];
             std::fprintf(stderr, "\r[%zu/%zu] %-20s", i + 1, chosen.size(), t.name);
             std::fflush(stderr);
-            scene.description.technique = t.id;
+            scene.description = with_technique(description, t.id);
             const std::string stem = t.name;
             renderer.attach_table(scene);
             const Frame frame = renderer.render(scene);

@@ -38,8 +38,11 @@ Action add_render_command(CLI::App& app) {
     flags->scene.add_to(*render, true);
     render->add_option("--out", flags->out, "Colour PNG; the sidecar is written beside it as .json")
         ->capture_default_str();
-    render->add_option("--aov", flags->aov, "AOV EXR (default: --out with .exr)");
-    render->add_flag("--no-aov", flags->no_aov, "Do not write the AOV EXR");
+    CLI::Option* aov =
+        render->add_option("--aov", flags->aov, "AOV EXR (default: --out with .exr)");
+    // Together they would ask for a file and for none: an error rather than one ignored.
+    render->add_flag("--no-aov", flags->no_aov, "Do not write the AOV EXR (not with --aov)")
+        ->excludes(aov);
     render->add_flag("--quiet,-q", flags->quiet, "Print nothing on success");
     add_backend_flag(*render, flags->backend);
     render

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <filesystem>
+#include <functional>
+#include <span>
 
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -42,20 +44,25 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
     add(app.add_option("--mesh", mesh, "Coarse mesh: plane, cube, sphere, cylinder, torus")
             ->capture_default_str());
     add(app.add_option("--segments", segments, "Mesh tessellation")->capture_default_str());
-    add(app.add_option("--uv-tiling", uv_tiling, "Extra uv repeat on top of the mesh's own")
+    add(app.add_option("--uv-tiling", uv_tiling,
+                       "Extra uv repeat on top of the mesh's own, in [0.001, 1000]")
             ->capture_default_str());
-    add(app.add_option("--size", size, "Image size WxH")->capture_default_str());
+    add(app.add_option("--size", size,
+                       "Image size WxH, W and H in [1, 16384]; refused when the frame (88 bytes "
+                       "per pixel) needs more than half the machine's memory")
+            ->capture_default_str());
     add(app.add_option("--depth-scale", depth_scale,
                        "Shell depth in uv units: height 0 lies this far below the surface")
             ->capture_default_str());
     add(app.add_option("--camera", camera,
-                       "Orbit camera yaw,pitch,distance (degrees, degrees above the xz-plane, "
-                       "world units)")
+                       "Orbit camera yaw,pitch,distance: degrees (finite), degrees above the "
+                       "xz-plane in [-90, 90], world units in [0.1, 90]")
             ->capture_default_str());
-    add(app.add_option("--fov", fov, "Vertical field of view, degrees")->capture_default_str());
+    add(app.add_option("--fov", fov, "Vertical field of view, degrees in [1, 179]")
+            ->capture_default_str());
     add(app.add_option("--light", light,
-                       "Light: dir:x,y,z (towards the light) or point:x,y,z, optional 4th number "
-                       "= intensity"));
+                       "Light: dir:x,y,z (towards the light, nonzero) or point:x,y,z, coordinates "
+                       "in [-10000, 10000], optional 4th number = intensity in [0, 1e6]"));
     add(app.add_option("--layers", layers, "Sets both --min-layers and --max-layers"));
     add(app.add_option("--min-layers", min_layers, "steep, pom: layers looking straight down")
             ->capture_default_str());
@@ -71,11 +78,11 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
     add(app.add_option("--shadows", shadows,
                        "Self-shadowing in the colour by the technique's own method: vdm (its "
                        "table test, --technique vdm) or rays (truth's shadow rays); without a "
-                       "value, the technique's own")
+                       "value, the technique's own. An error for a technique without one")
             ->expected(0, 1));
     add(app.add_option("--vdm-table", vdm_table,
                        "vdm: table file from `parallax bake vdm` (default: bake once into the "
-                       "cache and reuse)")
+                       "cache and reuse); an error when vdm is not rendered")
             ->check(CLI::ExistingFile));
 }
 
@@ -87,32 +94,71 @@ bool given(const std::vector<CLI::Option*>& options, const std::string& name) {
     });
 }
 
-// --shadows METHOD must be the technique's own: only vdm and truth self-shadow.
-void check_shadow_method(const std::string& method, Technique technique) {
-    if (method.empty() || method == "own") {
-        return;
+std::string names_of(std::span<const Technique> techniques) {
+    std::string names;
+    for (const Technique t : techniques) {
+        names += (names.empty() ? "" : ", ") + std::string(technique_info(t).name);
     }
-    Technique owner = Technique::vdm;
-    if (method == "rays") {
-        owner = Technique::truth;
-    } else if (method != "vdm") {
-        throw Error("--shadows: expected vdm or rays (or no value), got '" + method + "'");
+    return names;
+}
+
+bool any_of(std::span<const Technique> techniques, const std::function<bool(Technique)>& test) {
+    return std::any_of(techniques.begin(), techniques.end(), test);
+}
+
+// The flags that only some techniques read must reach one of those rendered: otherwise they
+// would be accepted and ignored.
+void check_used(const SceneDescription& s, const SceneOrigin& origin, bool table_given,
+                const std::string& shadow_method, std::span<const Technique> rendered) {
+    if (table_given && !any_of(rendered, [](Technique t) { return t == Technique::vdm; })) {
+        throw Error("--vdm-table: only technique vdm reads a table, and it is not rendered (" +
+                    names_of(rendered) + ")");
     }
-    if (technique != owner) {
-        throw Error("--shadows " + method + " is the self-shadowing of --technique " +
-                    technique_info(owner).name + ", not of " + technique_info(technique).name);
+    if (!shadow_method.empty() && shadow_method != "own") {
+        const auto owns = [&](Technique t) {
+            const char* method = technique_info(t).shadow_method;
+            return method && shadow_method == method;
+        };
+        if (shadow_method != "vdm" && shadow_method != "rays") {
+            throw Error("--shadows: expected vdm or rays (or no value), got '" + shadow_method +
+                        "'");
+        }
+        if (!any_of(rendered, owns)) {
+            throw Error("--shadows " + shadow_method + " is the self-shadowing of technique " +
+                        (shadow_method == "vdm" ? "vdm" : "truth") + ", not of " +
+                        names_of(rendered));
+        }
+    }
+    if (s.shadows &&
+        !any_of(rendered, [](Technique t) { return technique_info(t).shadow_method != nullptr; })) {
+        throw Error(origin.name("--shadows", "shadows") +
+                    ": expected a technique that shadows itself (vdm: its table test; truth: "
+                    "shadow rays), got " +
+                    names_of(rendered));
     }
 }
 
 }  // namespace
 
-SceneDescription SceneFlags::describe() const {
+SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const {
     SceneDescription s;
+    SceneOrigin origin;
     if (!scene_file.empty()) {
-        s = load_scene_file(scene_file, s);
+        s = load_scene_file(scene_file, s, &origin);
     }
-    const auto has = [&](const char* name) { return given(options, name); };
-    if (has("--material")) {
+    // A flag given overrides the file's keys ("light." all of light's): errors then name it.
+    const auto has = [&](const char* name, std::initializer_list<std::string_view> keys) {
+        if (!given(options, name)) {
+            return false;
+        }
+        for (const std::string_view key : keys) {
+            std::erase_if(origin.file_keys, [&](const std::string& k) {
+                return k == key || (key.ends_with('.') && k.starts_with(key));
+            });
+        }
+        return true;
+    };
+    if (has("--material", {"material."})) {
         if (is_builtin_material(material)) {
             s.material = MaterialSource{};
             s.material.builtin = material;
@@ -125,59 +171,71 @@ SceneDescription SceneFlags::describe() const {
             s.material.height.clear();
         }
     }
-    if (has("--height-map")) {
+    if (has("--height-map", {"material.height"})) {
         if (s.material.albedo.empty()) {
             throw Error(
                 "--height-map needs --material FILE (an albedo image), not a built-in material");
         }
         s.material.height = height_map;
     }
-    if (has("--depth-map"))
+    if (has("--depth-map", {"material.height_is_depth"}))
         s.material.height_is_depth = depth_map;
-    if (has("--material-size"))
+    if (has("--material-size", {"material.builtin_size"}))
         s.material.builtin_size = material_size;
-    if (has("--technique"))
+    if (has("--technique", {"technique"}))
         s.technique = technique_from_name(technique);
-    if (has("--mesh"))
+    if (has("--mesh", {"mesh"}))
         s.mesh = mesh;
-    if (has("--segments"))
+    if (has("--segments", {"mesh_segments"}))
         s.mesh_segments = segments;
-    if (has("--uv-tiling"))
+    if (has("--uv-tiling", {"uv_tiling"}))
         s.uv_tiling = uv_tiling;
-    if (has("--size"))
+    if (has("--size", {"size"}))
         std::tie(s.width, s.height) = parse_size(size);
-    if (has("--depth-scale"))
+    if (has("--depth-scale", {"depth_scale"}))
         s.depth_scale = depth_scale;
-    if (has("--camera")) {
+    if (has("--camera", {"camera.yaw", "camera.pitch", "camera.distance"})) {
         const OrbitCamera parsed = parse_orbit_camera(camera);
         s.camera.yaw_deg = parsed.yaw_deg;
         s.camera.pitch_deg = parsed.pitch_deg;
         s.camera.distance = parsed.distance;
     }
-    if (has("--fov")) {
-        if (!(fov > 0.0f && fov < 180.0f)) {
-            throw Error("--fov: expected degrees in (0, 180), got " + std::to_string(fov));
-        }
+    if (has("--fov", {"camera.fov_y"}))
         s.camera.fov_y_deg = fov;
-    }
-    if (has("--light"))
+    if (has("--light", {"light."}))
         s.light = parse_light(light);
-    if (has("--min-layers"))
+    if (has("--min-layers", {"min_layers"}))
         s.min_layers = min_layers;
-    if (has("--max-layers"))
+    if (has("--max-layers", {"max_layers"}))
         s.max_layers = max_layers;
-    if (has("--layers"))
+    if (has("--layers", {"min_layers", "max_layers"}))
         s.min_layers = s.max_layers = layers;
-    if (has("--iterations"))
+    if (has("--iterations", {"iterations"}))
         s.iterations = iterations;
-    if (has("--height-lod"))
+    if (has("--height-lod", {"height_lod"}))
         s.height_lod = height_lod_from_name(height_lod, "--height-lod");
-    if (has("--shadows")) {
+    if (has("--shadows", {"shadows"}))
         s.shadows = true;
-        check_shadow_method(shadows, s.technique);
-    }
-    validate(s);
+
+    const Technique own[] = {s.technique};
+    const std::span<const Technique> techniques = rendered.empty() ? own : rendered;
+    check_used(s, origin, given(options, "--vdm-table"), shadows, techniques);
+    validate(s, origin);
     return s;
+}
+
+std::vector<Technique> parse_techniques(const std::vector<std::string>& names,
+                                        const std::string& flag) {
+    std::vector<Technique> techniques;
+    for (const std::string& name : names) {
+        const Technique t = technique_from_name(name);
+        if (std::find(techniques.begin(), techniques.end(), t) != techniques.end()) {
+            throw Error(flag + ": '" + name +
+                        "' is listed twice (each technique is rendered once)");
+        }
+        techniques.push_back(t);
+    }
+    return techniques;
 }
 
 ProtectedInputs SceneFlags::inputs(const SceneDescription& description) const {

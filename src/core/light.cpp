@@ -1,5 +1,6 @@
 #include "core/light.hpp"
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,14 @@ glm::vec3 radiance_at(const Light& light, glm::vec3 point) {
     return shader::light_radiance(light_params(light), point);
 }
 
+std::optional<glm::vec3> unit_direction(glm::vec3 v) {
+    const float largest = glm::max(glm::abs(v.x), glm::max(glm::abs(v.y), glm::abs(v.z)));
+    if (!(largest > 0.0f) || !std::isfinite(largest)) {
+        return std::nullopt;
+    }
+    return glm::normalize(v / largest);
+}
+
 Light parse_light(std::string_view text) {
     Light light;
     std::string_view numbers;
@@ -59,13 +68,11 @@ Light parse_light(std::string_view text) {
         fail(text, "expected intensity >= 0 in");
     }
     if (light.kind == Light::Kind::directional) {
-        // length() of a tiny but nonzero vector can underflow to 0; max component guards that.
-        const float largest =
-            glm::max(glm::abs(vector.x), glm::max(glm::abs(vector.y), glm::abs(vector.z)));
-        if (largest == 0.0f) {
+        const std::optional<glm::vec3> direction = unit_direction(vector);
+        if (!direction) {
             fail(text, "expected a nonzero direction in");
         }
-        light.vector = glm::normalize(vector / largest);
+        light.vector = *direction;
     } else {
         light.vector = vector;
     }

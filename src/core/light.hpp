@@ -1,6 +1,7 @@
 // The one light of a scene: directional (the sun) or a point light, in linear RGB.
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 #include "core/glm_config.hpp"
@@ -28,6 +29,10 @@ shader::LightParams light_params(const Light& light);
 
 glm::vec3 direction_to_light(const Light& light, glm::vec3 point);  // unit
 glm::vec3 radiance_at(const Light& light, glm::vec3 point);         // linear RGB arriving there
+
+// `v` scaled to unit length, or nullopt for the zero vector or a non-finite one. Divides by the
+// largest component first, so a tiny nonzero vector, whose length() underflows to 0, works too.
+std::optional<glm::vec3> unit_direction(glm::vec3 v);
 
 // --light "dir:x,y,z" (direction towards the light, normalized here; the zero vector is an
 // error) or "point:x,y,z" (position), each optionally followed by ",intensity" (>= 0).

@@ -1,7 +1,10 @@
 #include "core/scene.hpp"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <optional>
 
 #include "core/error.hpp"
@@ -47,115 +50,197 @@ json scene_to_json(const SceneDescription& s) {
 
 namespace {
 
-// Reads json[key] into `out` when present; a value of the wrong type names the file and key.
-template <class T>
-void read(const json& j, const char* key, T& out, const std::string& where) {
-    if (!j.contains(key)) {
-        return;
-    }
-    try {
-        out = j.at(key).get<T>();
-    } catch (const json::exception&) {
-        throw Error(where + ": key '" + key + "' has the wrong type (" + j.at(key).dump() + ")");
-    }
-}
+// Reads the scene-file object at `prefix` ("" or "camera."): each key it finds is checked for
+// its type and recorded in the origin, so that validate() names it as the user wrote it.
+class Reader {
+  public:
+    Reader(const json& j, std::string prefix, const std::string& source, SceneOrigin* origin)
+        : j_(j), prefix_(std::move(prefix)), source_(source), origin_(origin) {}
 
-void read_vec3(const json& j, const char* key, glm::vec3& out, const std::string& where) {
-    if (j.contains(key)) {
-        std::vector<float> v;
-        read(j, key, v, where);
-        if (v.size() != 3) {
-            throw Error(where + ": key '" + key + "' must be an array of 3 numbers");
+    bool has(const char* key) const { return j_.contains(key); }
+    Reader object(const char* key) const {
+        if (!j_.at(key).is_object()) {
+            fail(key, "must be an object");
         }
-        out = glm::vec3(v[0], v[1], v[2]);
+        return Reader(j_.at(key), prefix_ + key + ".", source_, origin_);
     }
-}
 
-const json& object_at(const json& j, const char* key, const std::string& where) {
-    if (!j.at(key).is_object()) {
-        throw Error(where + ": key '" + key + "' must be an object");
+    void read(const char* key, std::string& out) const {
+        if (found(key)) {
+            require(key, at(key).is_string());
+            out = at(key).get<std::string>();
+        }
     }
-    return j.at(key);
-}
+    void read(const char* key, bool& out) const {
+        if (found(key)) {
+            require(key, at(key).is_boolean());
+            out = at(key).get<bool>();
+        }
+    }
+    void read(const char* key, int& out) const {
+        if (found(key)) {
+            out = integer(key, at(key));
+        }
+    }
+    void read(const char* key, float& out) const {
+        if (found(key)) {
+            out = number(key, at(key));
+        }
+    }
+    void read(const char* key, glm::vec3& out) const {
+        if (found(key)) {
+            const std::vector<float> v = numbers(key, 3);
+            out = glm::vec3(v[0], v[1], v[2]);
+        }
+    }
+    // [width, height]
+    void read_size(const char* key, int& width, int& height) const {
+        if (found(key)) {
+            const json& v = at(key);
+            if (!v.is_array() || v.size() != 2) {
+                fail(key, "must be [width, height]");
+            }
+            width = integer(key, v[0]);
+            height = integer(key, v[1]);
+        }
+    }
+
+    [[noreturn]] void fail(const char* key, const std::string& what) const {
+        throw Error(source_ + ": key '" + prefix_ + key + "' " + what);
+    }
+
+  private:
+    const json& j_;
+    std::string prefix_;
+    const std::string& source_;
+    SceneOrigin* origin_;
+
+    const json& at(const char* key) const { return j_.at(key); }
+    bool found(const char* key) const {
+        if (!j_.contains(key)) {
+            return false;
+        }
+        if (origin_) {
+            origin_->file_keys.insert(prefix_ + key);
+        }
+        return true;
+    }
+    void require(const char* key, bool ok) const {
+        if (!ok) {
+            fail(key, "has the wrong type (" + at(key).dump() + ")");
+        }
+    }
+    // A float: a JSON number within float range (a double beyond it would not convert).
+    float number(const char* key, const json& v) const {
+        require(key, v.is_number());
+        const double x = v.get<double>();
+        if (!(std::fabs(x) <= double(std::numeric_limits<float>::max()))) {
+            fail(key, "is beyond the range of a float (" + v.dump() + ")");
+        }
+        return float(x);
+    }
+    // An int, checked before converting (nlohmann's float -> int is undefined beyond int's
+    // range): 320.5 is not an integer, 1e20 and 3000000000 are out of range.
+    int integer(const char* key, const json& v) const {
+        require(key, v.is_number());
+        const double x = v.get<double>();
+        if (v.is_number_float() && x != std::floor(x)) {
+            fail(key, "must be an integer, got " + v.dump());
+        }
+        if (v.is_number_unsigned() ? v.get<std::uint64_t>() > std::uint64_t(INT_MAX)
+                                   : !(x >= double(INT_MIN) && x <= double(INT_MAX))) {
+            fail(key, "is beyond the integer range [" + std::to_string(INT_MIN) + ", " +
+                          std::to_string(INT_MAX) + "] (" + v.dump() + ")");
+        }
+        return v.is_number_float() ? int(x) : int(v.get<std::int64_t>());
+    }
+    std::vector<float> numbers(const char* key, std::size_t count) const {
+        const json& v = at(key);
+        if (!v.is_array() || v.size() != count) {
+            fail(key, "must be an array of " + std::to_string(count) + " numbers");
+        }
+        std::vector<float> out;
+        for (const json& x : v) {
+            out.push_back(number(key, x));
+        }
+        return out;
+    }
+};
 
 }  // namespace
 
 SceneDescription scene_from_json(const json& j, const SceneDescription& base,
-                                 const std::string& source) {
+                                 const std::string& source, SceneOrigin* origin) {
     if (!j.is_object()) {
         throw Error(source + ": expected a JSON object describing a scene");
     }
+    if (origin) {
+        origin->file = source;
+    }
     SceneDescription s = base;
-    if (j.contains("material")) {
-        const json& m = object_at(j, "material", source);
-        const std::string where = source + " (material)";
-        read(m, "builtin", s.material.builtin, where);
-        read(m, "builtin_size", s.material.builtin_size, where);
-        read(m, "albedo", s.material.albedo, where);
-        read(m, "height", s.material.height, where);
-        read(m, "height_is_depth", s.material.height_is_depth, where);
+    const Reader r(j, "", source, origin);
+    if (r.has("material")) {
+        const Reader m = r.object("material");
+        m.read("builtin", s.material.builtin);
+        m.read("builtin_size", s.material.builtin_size);
+        m.read("albedo", s.material.albedo);
+        m.read("height", s.material.height);
+        m.read("height_is_depth", s.material.height_is_depth);
     }
-    read(j, "mesh", s.mesh, source);
-    read(j, "mesh_segments", s.mesh_segments, source);
-    read(j, "uv_tiling", s.uv_tiling, source);
-    if (j.contains("camera")) {
-        const json& c = object_at(j, "camera", source);
-        const std::string where = source + " (camera)";
-        read(c, "yaw", s.camera.yaw_deg, where);
-        read(c, "pitch", s.camera.pitch_deg, where);
-        read(c, "distance", s.camera.distance, where);
-        read(c, "fov_y", s.camera.fov_y_deg, where);
-        read_vec3(c, "target", s.camera.target, where);
+    r.read("mesh", s.mesh);
+    r.read("mesh_segments", s.mesh_segments);
+    r.read("uv_tiling", s.uv_tiling);
+    if (r.has("camera")) {
+        const Reader c = r.object("camera");
+        c.read("yaw", s.camera.yaw_deg);
+        c.read("pitch", s.camera.pitch_deg);
+        c.read("distance", s.camera.distance);
+        c.read("fov_y", s.camera.fov_y_deg);
+        c.read("target", s.camera.target);
     }
-    if (j.contains("light")) {
-        const json& l = object_at(j, "light", source);
-        const std::string where = source + " (light)";
+    if (r.has("light")) {
+        const Reader l = r.object("light");
         std::string type = s.light.kind == Light::Kind::point ? "point" : "directional";
-        read(l, "type", type, where);
+        l.read("type", type);
         if (type != "point" && type != "directional") {
-            throw Error(where + ": 'type' must be \"directional\" or \"point\", not \"" + type +
-                        "\"");
+            l.fail("type", "must be \"directional\" or \"point\", not \"" + type + "\"");
         }
         s.light.kind = type == "point" ? Light::Kind::point : Light::Kind::directional;
-        read_vec3(l, "vector", s.light.vector, where);
-        read_vec3(l, "color", s.light.color, where);
-        read(l, "intensity", s.light.intensity, where);
+        l.read("vector", s.light.vector);
+        // Normalized as --light dir: does; the zero vector stays, for validate() to refuse.
+        if (s.light.kind == Light::Kind::directional) {
+            s.light.vector = unit_direction(s.light.vector).value_or(s.light.vector);
+        }
+        l.read("color", s.light.color);
+        l.read("intensity", s.light.intensity);
     }
-    if (j.contains("technique")) {
+    if (r.has("technique")) {
         std::string name;
-        read(j, "technique", name, source);
+        r.read("technique", name);
         s.technique = technique_from_name(name);
     }
-    read(j, "depth_scale", s.depth_scale, source);
-    read(j, "min_layers", s.min_layers, source);
-    read(j, "max_layers", s.max_layers, source);
-    read(j, "iterations", s.iterations, source);
-    if (j.contains("height_lod")) {
+    r.read("depth_scale", s.depth_scale);
+    r.read("min_layers", s.min_layers);
+    r.read("max_layers", s.max_layers);
+    r.read("iterations", s.iterations);
+    if (r.has("height_lod")) {
         std::string name;
-        read(j, "height_lod", name, source);
+        r.read("height_lod", name);
         s.height_lod = height_lod_from_name(name, source + ": key 'height_lod'");
     }
-    read(j, "shadows", s.shadows, source);
-    if (j.contains("size")) {
-        std::vector<int> size;
-        read(j, "size", size, source);
-        if (size.size() != 2) {
-            throw Error(source + ": key 'size' must be [width, height]");
-        }
-        s.width = size[0];
-        s.height = size[1];
-    }
-    if (j.contains("shading")) {
-        const json& sh = object_at(j, "shading", source);
-        const std::string where = source + " (shading)";
-        read(sh, "ambient", s.shading.ambient, where);
-        read(sh, "specular", s.shading.specular, where);
-        read(sh, "shininess", s.shading.shininess, where);
+    r.read("shadows", s.shadows);
+    r.read_size("size", s.width, s.height);
+    if (r.has("shading")) {
+        const Reader sh = r.object("shading");
+        sh.read("ambient", s.shading.ambient);
+        sh.read("specular", s.shading.specular);
+        sh.read("shininess", s.shading.shininess);
     }
     return s;
 }
 
-SceneDescription load_scene_file(const std::filesystem::path& path, const SceneDescription& base) {
+SceneDescription load_scene_file(const std::filesystem::path& path, const SceneDescription& base,
+                                 SceneOrigin* origin) {
     std::ifstream in(path);
     if (!in) {
         throw Error("cannot open scene file '" + path.string() + "'");
@@ -168,52 +253,13 @@ SceneDescription load_scene_file(const std::filesystem::path& path, const SceneD
     }
     // A frame's sidecar holds its scene under "scene": accept it too, to reproduce the frame.
     return scene_from_json(j.contains("scene") ? j.at("scene") : j, base,
-                           "scene file '" + path.string() + "'");
+                           "scene file '" + path.string() + "'", origin);
 }
 
-namespace {
-
-void check(bool ok, const std::string& message) {
-    if (!ok) {
-        throw Error(message);
-    }
-}
-
-bool finite(float x) {
-    return std::isfinite(x);
-}
-
-}  // namespace
-
-void validate(const SceneDescription& s) {
-    check(s.width >= 1 && s.height >= 1 && s.width <= 16384 && s.height <= 16384,
-          "--size: width and height must be in [1, 16384], got " + std::to_string(s.width) + "x" +
-              std::to_string(s.height));
-    check(finite(s.depth_scale) && s.depth_scale >= 0.0f && s.depth_scale <= 10.0f,
-          "--depth-scale: expected a number in [0, 10] (uv units), got " +
-              std::to_string(s.depth_scale));
-    check(s.min_layers >= 1 && s.min_layers <= shader::MAX_LAYERS,
-          "--min-layers: expected an integer in [1, " + std::to_string(shader::MAX_LAYERS) +
-              "], got " + std::to_string(s.min_layers));
-    check(s.max_layers >= s.min_layers && s.max_layers <= shader::MAX_LAYERS,
-          "--max-layers: expected an integer in [--min-layers, " +
-              std::to_string(shader::MAX_LAYERS) + "], got " + std::to_string(s.max_layers));
-    check(s.iterations >= 1 && s.iterations <= shader::MAX_SLOPE_ITERATIONS,
-          "--iterations: expected an integer in [1, " +
-              std::to_string(shader::MAX_SLOPE_ITERATIONS) + "], got " +
-              std::to_string(s.iterations));
-    check(finite(s.uv_tiling) && s.uv_tiling > 0.0f && s.uv_tiling <= 1000.0f,
-          "--uv-tiling: expected a number in (0, 1000], got " + std::to_string(s.uv_tiling));
-    check(s.material.builtin_size >= 8 && s.material.builtin_size <= 8192,
-          "--material-size: expected an integer in [8, 8192], got " +
-              std::to_string(s.material.builtin_size));
-    check(finite(s.shading.ambient) && finite(s.shading.specular) && finite(s.shading.shininess) &&
-              s.shading.ambient >= 0.0f && s.shading.specular >= 0.0f &&
-              s.shading.shininess >= 1.0f,
-          "shading: ambient and specular must be >= 0 and shininess >= 1");
-    check(finite(s.light.intensity) && s.light.intensity >= 0.0f &&
-              finite(s.light.vector.x + s.light.vector.y + s.light.vector.z),
-          "--light: the light needs a finite vector and an intensity >= 0");
+SceneDescription with_technique(SceneDescription scene, Technique technique) {
+    scene.technique = technique;
+    scene.shadows = scene.shadows && technique_info(technique).shadow_method != nullptr;
+    return scene;
 }
 
 Scene build_scene(const SceneDescription& description) {

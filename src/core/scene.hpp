@@ -15,6 +15,7 @@
 #include "core/material.hpp"
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
+#include "core/scene_validation.hpp"
 #include "core/shared_code.hpp"
 #include "core/techniques.hpp"
 #include "core/texture.hpp"
@@ -58,14 +59,16 @@ struct SceneDescription {
 
 nlohmann::json scene_to_json(const SceneDescription& scene);
 // Reads the keys of scene_to_json (any subset; missing keys keep the values in `base`).
-// `source` names the file in error messages.
+// `source` names the file in error messages; `origin`, when given, records the keys read, for
+// validate() (core/scene_validation.hpp) to name them. Checks types only: ranges are validate's.
 SceneDescription scene_from_json(const nlohmann::json& json, const SceneDescription& base,
-                                 const std::string& source);
-SceneDescription load_scene_file(const std::filesystem::path& path, const SceneDescription& base);
+                                 const std::string& source, SceneOrigin* origin = nullptr);
+SceneDescription load_scene_file(const std::filesystem::path& path, const SceneDescription& base,
+                                 SceneOrigin* origin = nullptr);
 
-// Checks ranges (size, depth scale, layers, iterations, tiling), throwing parallax::Error
-// naming the flag and the accepted range.
-void validate(const SceneDescription& scene);
+// `scene` as rendered with `technique` by a command that renders several (gallery, bench):
+// shadows stay on only for a technique that shadows itself.
+SceneDescription with_technique(SceneDescription scene, Technique technique);
 
 struct VdmTextures;  // src/bake/vdm_textures.hpp
 

@@ -7,33 +7,33 @@ namespace {
 
 constexpr TechniqueInfo kTechniques[] = {
     // id, name, GLSL function, data, idea, paper, bump normal, moves uv, shared shader, baked,
-    // height search
+    // height search, shadow method
     {Technique::none, "none", "trace_none", "-", "plain texture mapping, coarse normal", "-", false,
-     false, true, false, HeightSearch::none},
+     false, true, false, HeightSearch::none, nullptr},
     {Technique::bump, "bump", "trace_bump", "height",
      "bump mapping: lighting only, normal from D_u, D_v", "Blinn 1978", true, false, true, false,
-     HeightSearch::none},
+     HeightSearch::none, nullptr},
     {Technique::parallax, "parallax", "trace_parallax", "height",
      "one step: uv' = uv - (v.xy / v.z) (1 - D) s", "Kaneko et al. 2001", true, true, true, false,
-     HeightSearch::full_offset},
+     HeightSearch::full_offset, nullptr},
     {Technique::parallax_limited, "parallax-limited", "trace_parallax_limited", "height",
      "offset limiting: uv' = uv - v.xy (1 - D) s", "Welsh 2004", true, true, true, false,
-     HeightSearch::full_offset},
+     HeightSearch::full_offset, nullptr},
     {Technique::parallax_slope, "parallax-slope", "trace_parallax_slope", "height+gradient",
      "iterate: intersect the ray with the height field's tangent plane", "Premecz 2006", true, true,
-     true, false, HeightSearch::full_offset},
+     true, false, HeightSearch::full_offset, nullptr},
     {Technique::steep, "steep", "trace_steep", "height",
      "linear march through layers, first sample below the surface", "McGuire & McGuire 2005", true,
-     true, true, false, HeightSearch::layers},
+     true, true, false, HeightSearch::layers, nullptr},
     {Technique::pom, "pom", "trace_pom", "height",
      "linear march, layers by view angle, last segment intersected", "Tatarchuk 2006", true, true,
-     true, false, HeightSearch::layers},
+     true, false, HeightSearch::layers, nullptr},
     {Technique::vdm, "vdm", "trace_vdm", "VDM table",
      "look the hit up in a baked 5D table d(u,v,theta,phi,c); no hit = silhouette",
-     "Wang et al. 2003", true, true, true, true, HeightSearch::none},
+     "Wang et al. 2003", true, true, true, true, HeightSearch::none, "vdm"},
     {Technique::truth, "truth", "-", "micro-mesh",
      "the really displaced surface, ray traced with Embree: the oracle", "ground truth", true, true,
-     false, false, HeightSearch::none},
+     false, false, HeightSearch::none, "rays"},
 };
 
 }  // namespace

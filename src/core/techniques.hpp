@@ -43,6 +43,9 @@ struct TechniqueInfo {
     bool baked;                  // reads a table baked beforehand (`vdm`: src/bake/), not only
                                  // the material, so callers must supply it
     HeightSearch height_search;  // how its height fetches (at height_lod) walk the ray
+    // Its own self-shadowing (--shadows METHOD): "vdm" (the table test), "rays" (truth's
+    // shadow rays); nullptr: it has none, so a scene with shadows is refused.
+    const char* shadow_method;
 };
 
 std::span<const TechniqueInfo> all_techniques();

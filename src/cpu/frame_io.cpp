@@ -1,5 +1,7 @@
 #include "cpu/frame_io.hpp"
 
+#include <cmath>
+
 #include "bake/vdm_textures.hpp"
 #include "core/atomic_file.hpp"
 #include "core/color.hpp"
@@ -26,6 +28,31 @@ json matrix_json(const glm::mat3& m) {
         rows.push_back({m[0][i], m[1][i], m[2][i]});
     }
     return rows;
+}
+
+// The path of the first number in `j` that is not finite ("camera.view_matrix[0][1]"), or "".
+// nlohmann writes NaN and inf as `null`, which no reader takes for a number.
+std::string non_finite_number(const json& j, const std::string& path) {
+    if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+        return path.empty() ? "(top level)" : path;
+    }
+    if (j.is_object()) {
+        for (const auto& [key, value] : j.items()) {
+            const std::string found =
+                non_finite_number(value, path.empty() ? key : path + "." + key);
+            if (!found.empty()) {
+                return found;
+            }
+        }
+    } else if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            const std::string found = non_finite_number(j[i], path + "[" + std::to_string(i) + "]");
+            if (!found.empty()) {
+                return found;
+            }
+        }
+    }
+    return "";
 }
 
 }  // namespace
@@ -109,7 +136,13 @@ void save_frame_aovs(const std::filesystem::path& path, const Frame& frame) {
 
 void save_frame_sidecar(const std::filesystem::path& path, const Scene& scene, const Frame& frame,
                         const FrameOutputs& names) {
-    write_text_atomically(path, frame_sidecar(scene, frame, names).dump(2) + "\n");
+    const json sidecar = frame_sidecar(scene, frame, names);
+    // validate() keeps scenes finite; this is the last guard that a sidecar can be read back.
+    if (const std::string key = non_finite_number(sidecar, ""); !key.empty()) {
+        throw Error("cannot write sidecar '" + names.sidecar.string() + "': '" + key +
+                    "' is not a finite number (the scene is outside what parallax renders)");
+    }
+    write_text_atomically(path, sidecar.dump(2) + "\n");
 }
 
 FrameOutputs stage_frame(StagedFiles& staged, const FrameOutputs& outputs) {

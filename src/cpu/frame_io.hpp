@@ -29,6 +29,7 @@ ImageF color_for_display(const Frame& frame);
 void save_frame_color(const std::filesystem::path& path, const Frame& frame);
 void save_frame_aovs(const std::filesystem::path& path, const Frame& frame);
 // The sidecar records `names`, the names the frame's files have (or will have once committed).
+// Throws Error rather than write a number that is not finite (JSON `null`).
 void save_frame_sidecar(const std::filesystem::path& path, const Scene& scene, const Frame& frame,
                         const FrameOutputs& names);
 
