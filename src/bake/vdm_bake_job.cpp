@@ -231,7 +231,9 @@ class JobRunner {
 
     void trace(const Packet& packet) {
         const VdmLayout& l = in_.layout;
-        int valid[kLanes];
+        // Embree reads the mask as one 16-wide vector, so it needs the packet's alignment;
+        // unaligned it faults (found by the ASan build, whose stack layout differs).
+        alignas(alignof(RTCRayHit16)) int valid[kLanes];
         for (int lane = 0; lane < kLanes; ++lane) {
             valid[lane] = lane < packet.count ? -1 : 0;
         }
