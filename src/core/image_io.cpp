@@ -353,10 +353,6 @@ void read_exr_channels(const std::filesystem::path& path, Imf::InputFile& file, 
         frame.insert(names[i], Imf::Slice::Make(Imf::FLOAT, data + i, window, stride,
                                                 stride * std::size_t(size.width)));
     }
-    if (!file.isComplete()) {
-        throw Error("image file " + quoted(path) +
-                    " is a truncated OpenEXR file (not every pixel is present)");
-    }
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
 }
@@ -387,10 +383,16 @@ std::vector<std::string> image_channel_names(const std::filesystem::path& path,
 }
 
 // Runs `read` on the opened file; OpenEXR's exceptions become parallax::Error naming the file.
+// A file whose chunks are not all present is refused before `read` allocates for the size its
+// header claims (up to 2^28 pixels). docs/reliability.md says what this does not catch.
 template <class Read>
 auto with_exr_file(const std::filesystem::path& path, Read read) {
     try {
         Imf::InputFile file(path.c_str());
+        if (!file.isComplete()) {
+            throw Error("image file " + quoted(path) +
+                        " is a truncated OpenEXR file (not every pixel is present)");
+        }
         return read(file);
     } catch (const Error&) {
         throw;
