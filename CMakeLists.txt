@@ -14,6 +14,7 @@ option(PARALLAX_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
+include(Sanitizers)
 include(EmbedShaders)
 
 # Every dependency is a Debian 12 package; docs/dependencies.md says why each is here.

@@ -1,6 +1,6 @@
 # One GoogleTest executable per *_test.cpp; the folder gives the CTest label, so a developer can
 # run a subset: ctest -L unit | technique | glsl | render | cli | truth | bake | eval | report |
-# gpu | view.
+# gpu | view (and fuzz in the sanitizer build).
 include(GoogleTest)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
@@ -32,3 +32,8 @@ parallax_test_folder(eval eval)
 parallax_test_folder(report report)
 parallax_test_folder(gpu gpu)
 parallax_test_folder(view view)
+
+# The fuzz targets need clang's libFuzzer, so only the sanitizer build (./run sanitize) has them.
+if(PARALLAX_SANITIZE)
+  add_subdirectory(fuzz)
+endif()
