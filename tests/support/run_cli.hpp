@@ -5,10 +5,10 @@
 #include <sys/wait.h>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "support/temp_dir.hpp"
+#include "support/text_file.hpp"
 
 namespace parallax::testing {
 
@@ -17,13 +17,6 @@ struct CliResult {
     std::string out;
     std::string err;
 };
-
-inline std::string read_text(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // `arguments` is pasted into a shell command line: quote anything with spaces.
 inline CliResult run_cli(const std::string& arguments) {

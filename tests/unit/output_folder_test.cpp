@@ -12,21 +12,14 @@
 
 #include "core/error.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_file.hpp"
 
 namespace parallax {
 namespace {
 
 namespace fs = std::filesystem;
-
-void write_text(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::read_text;
+using testing::write_text;
 
 // One run of a command writing `files` (relative names) into `folder`.
 void run(const fs::path& folder, const std::vector<std::string>& files, const std::string& text) {

@@ -15,20 +15,14 @@
 
 #include "core/error.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_file.hpp"
 
 namespace parallax {
 namespace {
 
 namespace fs = std::filesystem;
-
-void write_text(const fs::path& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::read_text;
+using testing::write_text;
 
 std::vector<std::string> folder_entries(const fs::path& folder) {
     std::vector<std::string> entries;
