@@ -11,13 +11,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "bake/vdm_source.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "core/scene_validation.hpp"
 #include "eval/metrics.hpp"
-#include "frame_renderer.hpp"
+#include "render_flags.hpp"
 #include "truth/truth_renderer.hpp"
 
 namespace parallax::cli {
@@ -168,16 +167,11 @@ Action add_bench_command(CLI::App& app) {
         if (chosen.empty() || sizes.empty()) {
             throw Error("bench: nothing to time (empty --techniques or --sizes)");
         }
-        const bool gpu = flags->backend == "gpu";
-        // The GPU path draws through its own renderer (draw() without read-back); the CPU path
-        // through the CLI's, which also rejects a --backend that is neither.
-        std::unique_ptr<GpuRenderer> gpu_renderer;
-        std::unique_ptr<FrameRenderer> renderer;
-        if (gpu) {
-            gpu_renderer = std::make_unique<GpuRenderer>();
-        } else {
-            renderer = std::make_unique<FrameRenderer>(flags->backend);
-        }
+        // The GPU path times draw() alone (no read-back); the CPU path the whole frame.
+        FrameRenderer renderer(parse_backend(flags->backend), {},
+                               bake_settings(flags->scene.vdm_table));
+        GpuRenderer* const gpu_renderer = renderer.gpu();
+        const bool gpu = gpu_renderer != nullptr;
         if (flags->reference_pom && !gpu) {
             throw Error("--reference-pom: needs --backend gpu (the reference shader is GLSL only)");
         }
@@ -199,7 +193,6 @@ Action add_bench_command(CLI::App& app) {
             std::printf(" %20s", (std::to_string(w) + "x" + std::to_string(h)).c_str());
         }
         std::printf("\n");
-        std::shared_ptr<const VdmTextures> vdm_table;  // vdm's, loaded or baked before timing
         for (const TechniqueInfo& t : chosen) {
             std::printf("%-18s", t.name);
             for (const auto& [w, h] : sizes) {
@@ -207,14 +200,7 @@ Action add_bench_command(CLI::App& app) {
                 description.width = w;
                 description.height = h;
                 Scene scene = build_scene(description);
-                if (t.id == Technique::vdm) {
-                    if (!vdm_table) {
-                        VdmSourceOptions options;
-                        options.table_file = flags->scene.vdm_table;
-                        vdm_table = vdm_for_scene(scene, options);
-                    }
-                    scene.vdm = vdm_table;
-                }
+                renderer.attach_baked_data(scene);  // loaded or baked before timing
                 std::vector<double> timer_ms;
                 std::vector<double> wall_ms;
                 if (gpu) {
@@ -229,7 +215,7 @@ Action add_bench_command(CLI::App& app) {
                     std::printf(" %9.3f / %8.3f", median(timer_ms), median(wall_ms));
                 } else {
                     for (int i = 0; i < flags->frames; ++i) {
-                        wall_ms.push_back(1000.0 * renderer->render(scene).stats.wall_seconds);
+                        wall_ms.push_back(1000.0 * renderer.render(scene).stats.wall_seconds);
                     }
                     std::printf(" %20.3f", median(wall_ms));
                 }

@@ -19,7 +19,7 @@
 #include "core/parse.hpp"
 #include "eval/report.hpp"
 #include "eval/sweep.hpp"
-#include "frame_renderer.hpp"
+#include "render_flags.hpp"
 
 namespace parallax::cli {
 
@@ -104,17 +104,6 @@ std::vector<HeightLod> parse_height_lods(const std::string& text) {
         policies.push_back(height_lod_from_name(name, "--height-lods"));
     }
     return policies;  // validate() reports an empty or repeated list
-}
-
-// --backend, checked in the words of render's (FrameRenderer). Neither preset sets it.
-SweepBackend parse_backend(const std::string& text) {
-    if (text == "cpu") {
-        return SweepBackend::cpu;
-    }
-    if (text == "gpu") {
-        return SweepBackend::gpu;
-    }
-    throw Error("--backend: expected cpu or gpu, got '" + text + "'");
 }
 
 // The preset (--quick or the full sweep) with every given flag applied on top.

@@ -13,7 +13,7 @@
 #include "core/image_io.hpp"
 #include "core/output_folder.hpp"
 #include "cpu/frame_io.hpp"
-#include "frame_renderer.hpp"
+#include "render_flags.hpp"
 
 namespace parallax::cli {
 
@@ -120,9 +120,8 @@ Action add_gallery_command(CLI::App& app) {
         }
 
         Scene scene = build_scene(description);
-        VdmSourceOptions vdm;
-        vdm.table_file = flags->scene.vdm_table;
-        FrameRenderer renderer(flags->backend, {}, vdm);
+        FrameRenderer renderer(parse_backend(flags->backend), {},
+                               bake_settings(flags->scene.vdm_table));
         std::vector<GalleryEntry> entries;
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const TechniqueInfo& t = *chosen[i];
@@ -130,7 +129,7 @@ Action add_gallery_command(CLI::App& app) {
             std::fflush(stderr);
             scene.description = with_technique(description, t.id);
             const std::string stem = t.name;
-            renderer.attach_table(scene);
+            renderer.attach_baked_data(scene);
             const Frame frame = renderer.render(scene);
             const FrameOutputs names{stem + ".png", stem + ".exr", stem + ".json"};
             folder.write(names.color, [&](const auto& path) { save_frame_color(path, frame); });

@@ -6,7 +6,7 @@
 #include "core/error.hpp"
 #include "core/staged_files.hpp"
 #include "cpu/frame_io.hpp"
-#include "frame_renderer.hpp"
+#include "render_flags.hpp"
 
 namespace parallax::cli {
 
@@ -74,11 +74,9 @@ Action add_render_command(CLI::App& app) {
         StagedFiles staged(Replace::existing, inputs);
         const FrameOutputs temporaries = stage_frame(staged, outputs);
         Scene scene = build_scene(description);
-        VdmSourceOptions vdm;
-        vdm.table_file = flags->scene.vdm_table;
-        FrameRenderer renderer(flags->backend, TruthOptions{flags->truth_density}, vdm,
-                               truth_render);
-        renderer.attach_table(scene);
+        FrameRenderer renderer(parse_backend(flags->backend), TruthOptions{flags->truth_density},
+                               bake_settings(flags->scene.vdm_table), truth_render);
+        renderer.attach_baked_data(scene);
         const Frame frame = renderer.render(scene);
         write_staged_frame(staged, temporaries, scene, frame, outputs);
         staged.commit();

@@ -47,7 +47,7 @@ void check_shader_technique(Technique technique) {
         throw Error(std::string("--technique: the viewer draws shader techniques on the GPU; '") +
                     info.name + "' is ray traced on the CPU (use parallax render)");
     }
-    if (info.baked) {
+    if (info.baked_data != 0) {
         throw Error(std::string("--technique: the viewer does not draw '") + info.name +
                     "' yet (its table is baked offline; use parallax render --technique " +
                     info.name + ")");

@@ -22,6 +22,12 @@ struct TechniqueParams {
     int min_layers;     // steep, pom: layers when looking straight down
     int max_layers;     // steep, pom: layers at grazing angles
     int iterations;     // parallax-slope: tangent-plane iterations
+    int technique;      // the registry's Technique: the CPU's trace_technique dispatches on it
+                        // (the GPU compiles one program per technique and never reads it)
+    bool layered;       // the technique marches in layer_count layers (its registry row's
+                        // height_search), which the `step` height LOD divides the ray by
+    vec3 shape_ts;      // set per pixel: the base surface's shape operator (xx, xy, yy) in the
+                        // tangent frame, 1/uv units (mesh.hpp); vdm's curvature reads it
 };
 
 struct TraceResult {
@@ -33,19 +39,6 @@ struct TraceResult {
     int fetches;   // texture fetches spent finding it
     bool hit;      // false: the view ray leaves the shell without meeting the surface (only
                    // vdm says so): the pixel is outside the silhouette and is discarded
-};
-
-// The VDM table's sampling and factorization (src/bake/vdm_table.hpp owns the axes,
-// docs/techniques/vdm.md the texture layout). Its textures are sampler2DArray parameters.
-struct VdmParams {
-    int polar_count;        // θ_k = k / (polar_count - 1) * max_polar
-    int azimuth_count;      // φ_j = j * 2π / azimuth_count
-    int curvature_count;    // c_i = (i - (count/2 - 1)) / (count/2) * max_curvature
-    int groups;             // components of t / 4: weight layers [0, groups)
-    int silhouette_groups;  // components of the max-polar map / 4: the next weight layers
-    float max_polar;        // radians
-    float max_curvature;    // 1/uv units
-    float shadow_bias;      // depth fraction the light ray's hit may fall short of the point
 };
 
 // Blinn-Phong inputs (shading.glsl), all in texture space.

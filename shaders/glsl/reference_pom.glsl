@@ -8,7 +8,8 @@
 // passed in (p.lod is not read). The C++ side of the shared subset deliberately has no implicit
 // derivatives, which is why this exists only as GLSL. It returns TraceResult, so the glue
 // (render.frag) calls it in place of a technique (GpuRenderer::set_technique_source).
-TraceResult trace_reference_pom(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+TraceResult trace_reference_pom(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                                TechniqueParams p) {
     vec3 v = safe_view(view_ts);
     int n = layer_count(v, p);
     vec2 step_uv = full_depth_offset(v, p.depth_scale) / float(n);

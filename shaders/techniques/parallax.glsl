@@ -4,7 +4,8 @@
 //     uv' = uv - (v.xy / v.z) * (1 - D(uv)) * s
 // Exact where the height is locally constant; at grazing angles 1 / v.z makes the offset blow
 // up (`parallax-limited` is the usual fix). One fetch.
-TraceResult trace_parallax(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+TraceResult trace_parallax(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                      TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
     float d = height_at(material, uv, p.height_lod, fetches);

@@ -2,7 +2,8 @@
 // Kaneko's offset is dropped, so the offset never exceeds (1 - D) * s however grazing the view:
 //     uv' = uv - v.xy * (1 - D(uv)) * s
 // Stable at grazing angles, at the price of too little parallax there. One fetch.
-TraceResult trace_parallax_limited(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+TraceResult trace_parallax_limited(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                      TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
     float d = height_at(material, uv, p.height_lod, fetches);

@@ -8,7 +8,8 @@
 // One iteration from uv_0 = uv is the notes' single step; it is exact on a planar ramp.
 // t is kept inside the shell [0, s / v.z]; a plane facing away from the eye (dot <= 0) leaves
 // the estimate where it is. 5 fetches per iteration.
-TraceResult trace_parallax_slope(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+TraceResult trace_parallax_slope(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                      TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
     float s = p.depth_scale;

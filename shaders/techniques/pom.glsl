@@ -3,7 +3,8 @@
 // between the samples above and below the ray: with a = layer - D before the crossing (> 0) and
 // b = layer - D after it (<= 0), the crossing lies a / (a - b) of the way along the step.
 // Up to n + 1 fetches.
-TraceResult trace_pom(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+TraceResult trace_pom(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                      TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
     int n = layer_count(v, p);

@@ -4,7 +4,8 @@
 // layer. The search always ends: at the bottom layer (height 0) every D >= 0 stops it. The
 // seen point is the sample on the ray: its height is the layer's, not D there.
 // Up to n + 1 fetches.
-TraceResult trace_steep(sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p) {
+TraceResult trace_steep(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                      TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
     int n = layer_count(v, p);

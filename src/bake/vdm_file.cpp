@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "bake/bake_cache.hpp"
 #include "bake/vdm_bake.hpp"
 #include "bake/vdm_compress_quantize.hpp"
 #include "bake/vdm_file_bytes.hpp"
@@ -430,19 +430,6 @@ std::uint64_t vdm_file_material_hash(const std::filesystem::path& path) {
 
 std::filesystem::path vdm_cache_path(std::uint64_t material_hash, const VdmLayout& layout,
                                      const VdmCompressOptions& options) {
-    // The XDG base directory spec: XDG_CACHE_HOME if set to an absolute path, else ~/.cache.
-    std::filesystem::path root;
-    const char* xdg = std::getenv("XDG_CACHE_HOME");
-    const char* home = std::getenv("HOME");
-    if (xdg != nullptr && std::filesystem::path(xdg).is_absolute()) {
-        root = xdg;
-    } else if (home != nullptr && *home != '\0') {
-        root = std::filesystem::path(home) / ".cache";
-    } else {
-        throw Error(
-            "cannot find a cache folder for VDM tables: neither XDG_CACHE_HOME nor HOME "
-            "is set (pass a table file instead)");
-    }
     // The key covers everything that changes the file's bytes, so a changed flag never reuses a
     // stale table; the format version is in it so an upgraded build bakes afresh.
     Writer key;
@@ -460,7 +447,7 @@ std::filesystem::path vdm_cache_path(std::uint64_t material_hash, const VdmLayou
     key.u32(options.quantization == VdmQuantization::float16 ? 0u : 1u);
     key.u8(options.uv_weighted ? 1 : 0);
     const std::uint64_t hash = vdm_file_bytes::fnv1a64(key.bytes.data(), key.bytes.size());
-    return root / "parallax" / "vdm" / (hex(hash) + ".vdm");
+    return bake_cache_file(data_kind_info(DataKind::vdm), hash);
 }
 
 }  // namespace parallax

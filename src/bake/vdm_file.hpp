@@ -29,11 +29,10 @@ VdmCompressed read_vdm_file(const std::filesystem::path& path,
 // The material hash a file records (reads the header only).
 std::uint64_t vdm_file_material_hash(const std::filesystem::path& path);
 
-// The cache file for this material, layout and compression:
-// $XDG_CACHE_HOME/parallax/vdm/<16 hex digits>.vdm when XDG_CACHE_HOME is an absolute path, else
-// $HOME/.cache/parallax/vdm/...; the key is FNV-1a 64 over the format version, the material hash,
-// every layout field and every compression option. Creates nothing (the caller makes the folder);
-// throws parallax::Error when neither variable is set.
+// The cache file for this material, layout and compression (bake_cache_file: e.g.
+// ~/.cache/parallax/vdm/<16 hex digits>.vdm); the key is FNV-1a 64 over the format version, the
+// material hash, every layout field and every compression option. Creates nothing (the caller
+// makes the folder); throws parallax::Error when there is no cache folder.
 std::filesystem::path vdm_cache_path(std::uint64_t material_hash, const VdmLayout& layout,
                                      const VdmCompressOptions& options);
 

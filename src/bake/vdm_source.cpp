@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "bake/bake_cache.hpp"
 #include "bake/vdm_file.hpp"
 #include "core/error.hpp"
 #include "core/progress_line.hpp"
@@ -52,32 +53,26 @@ std::shared_ptr<const VdmTextures> vdm_for_scene(const Scene& scene,
                                                  const VdmSourceOptions& options) {
     const std::uint64_t hash = scene.material.hash;
     const float depth_scale = scene.description.depth_scale;
-    if (!options.table_file.empty()) {
-        const VdmCompressed table = read_vdm_file(options.table_file, hash);
+    CachedBake how;
+    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+        const VdmCompressed table = read_vdm_file(file, hash);
         if (!same_depth_scale(table.layout.depth_scale, depth_scale)) {
             throw Error(
                 fmt::format("--vdm-table: '{}' was baked for depth scale {:g}; the "
                             "scene's --depth-scale is {:g} (bake it again with that)",
-                            options.table_file.string(), table.layout.depth_scale, depth_scale));
+                            file.string(), table.layout.depth_scale, depth_scale));
         }
         return std::make_shared<const VdmTextures>(make_vdm_textures(table, hash));
-    }
+    };
+    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+        const VdmCompressed table = bake_and_compress(scene, options);
+        write_vdm_file(file, table, hash, /*overwrite=*/true);
+        return std::make_shared<const VdmTextures>(make_vdm_textures(table, hash));
+    };
     const std::filesystem::path cached =
         vdm_cache_path(hash, scene_layout(scene, options), options.compress);
-    if (std::filesystem::exists(cached)) {
-        try {
-            return std::make_shared<const VdmTextures>(
-                make_vdm_textures(read_vdm_file(cached, hash), hash));
-        } catch (const Error& e) {
-            if (options.log != nullptr) {
-                std::fprintf(options.log, "parallax: note: %s; baking it again\n", e.what());
-            }
-        }
-    }
-    const VdmCompressed table = bake_and_compress(scene, options);
-    std::filesystem::create_directories(cached.parent_path());
-    write_vdm_file(cached, table, hash, /*overwrite=*/true);
-    return std::make_shared<const VdmTextures>(make_vdm_textures(table, hash));
+    return std::static_pointer_cast<const VdmTextures>(
+        load_or_bake(options.table_file, cached, how, options.log));
 }
 
 }  // namespace parallax

@@ -33,8 +33,41 @@ void check_rank(int rank, const char* what) {
 
 }  // namespace
 
-shader::VdmSamplers VdmTextures::samplers() const {
+shader::VdmTable VdmTextures::table() const {
     return {{&weights}, {&functions}, {&silhouette}, params};
+}
+
+// In the order of shaders/data/vdm_table.glsl's members.
+std::vector<BakedSlot> VdmTextures::slots() const {
+    return {{"weights", &weights}, {"functions", &functions}, {"silhouette", &silhouette}};
+}
+
+std::vector<BakedUniform> VdmTextures::uniforms() const {
+    return {{"params.polar_count", params.polar_count},
+            {"params.azimuth_count", params.azimuth_count},
+            {"params.curvature_count", params.curvature_count},
+            {"params.groups", params.groups},
+            {"params.silhouette_groups", params.silhouette_groups},
+            {"params.max_polar", params.max_polar},
+            {"params.max_curvature", params.max_curvature},
+            {"params.shadow_bias", params.shadow_bias}};
+}
+
+void VdmTextures::attach(shader::BakedData& data) const {
+    data.vdm = table();
+}
+
+nlohmann::json VdmTextures::describe() const {
+    return {{"size", layout.size},
+            {"polar_count", layout.polar_count},
+            {"azimuth_count", layout.azimuth_count},
+            {"curvature_count", layout.curvature_count},
+            {"max_polar_degrees", layout.max_polar * 180.0 / 3.14159265358979},
+            {"max_curvature", layout.max_curvature},
+            {"depth_scale", layout.depth_scale},
+            {"rank", rank},
+            {"silhouette_rank", silhouette_rank},
+            {"material_hash", material_hash}};
 }
 
 VdmTextures make_vdm_textures(const VdmCompressed& table, std::uint64_t material_hash) {

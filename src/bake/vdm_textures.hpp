@@ -1,12 +1,12 @@
 // A compressed VDM table laid out as the shared code samples it (shaders/techniques/vdm.glsl
-// documents the three array textures): the CPU renderer samples these through
-// shader::sampler2DArray, the GPU renderer uploads the same texels.
+// documents the three array textures): the data kind `vdm`'s BakedTextures. The CPU renderer
+// samples these through shader::sampler2DArray, the GPU renderer uploads the same texels.
 #pragma once
 
 #include <cstdint>
 
 #include "bake/vdm_compress.hpp"
-#include "core/shared_code.hpp"
+#include "core/baked_textures.hpp"
 #include "core/texture.hpp"
 
 namespace parallax {
@@ -20,7 +20,7 @@ namespace parallax {
 // most of the gain without dropping blockers shallower than 15 % of the shell.
 inline constexpr float kVdmShadowBias = 0.15f;
 
-struct VdmTextures {
+struct VdmTextures final : BakedTextures {
     VdmLayout layout;
     int rank = 0;
     int silhouette_rank = 0;
@@ -30,8 +30,13 @@ struct VdmTextures {
     Texture2DArray silhouette;        // azimuth x curvature, silhouette_rank/4 layers
     shader::VdmParams params;
 
-    // Samplers over this object's textures (valid while it lives).
-    shader::VdmSamplers samplers() const;
+    DataKind kind() const override { return DataKind::vdm; }
+    std::vector<BakedSlot> slots() const override;
+    std::vector<BakedUniform> uniforms() const override;
+    void attach(shader::BakedData& data) const override;
+    nlohmann::json describe() const override;
+    // The shared code's view of this table (valid while it lives): BakedData::vdm.
+    shader::VdmTable table() const;
 };
 
 // Throws parallax::Error when a rank is not a multiple of 4 or above 4 * MAX_VDM_GROUPS.

@@ -295,7 +295,20 @@ shader::TechniqueParams technique_params(const SceneDescription& s) {
     p.min_layers = s.min_layers;
     p.max_layers = s.max_layers;
     p.iterations = s.iterations;
+    p.technique = int(s.technique);
+    p.layered = technique_info(s.technique).height_search == HeightSearch::layers;
+    p.shape_ts = glm::vec3(0.0f);
     return p;
+}
+
+void require_baked_data(const Scene& scene) {
+    const TechniqueInfo& technique = technique_info(scene.description.technique);
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        if (technique.reads(kind.id) && !scene.baked[std::size_t(kind.id)]) {
+            throw Error(std::string("technique '") + technique.name + "' needs its " + kind.name +
+                        " table (parallax bake " + kind.name + "): the scene has none");
+        }
+    }
 }
 
 }  // namespace parallax

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/baked_textures.hpp"
 #include "core/camera.hpp"
 #include "core/height_lod.hpp"
 #include "core/light.hpp"
@@ -70,8 +71,6 @@ SceneDescription load_scene_file(const std::filesystem::path& path, const SceneD
 // shadows stay on only for a technique that shadows itself.
 SceneDescription with_technique(SceneDescription scene, Technique technique);
 
-struct VdmTextures;  // src/bake/vdm_textures.hpp
-
 // The built scene: the renderers read only this.
 struct Scene {
     SceneDescription description;
@@ -79,12 +78,16 @@ struct Scene {
     Texture2D texture;  // the material as a mip-mapped, repeat-wrapped, trilinear texture
     Mesh mesh;
     glm::mat3 uv_transform{1.0f};  // applied to mesh uv: uv' = (uv_transform * (uv, 1)).xy
-    // The baked table of technique vdm (the CLI loads or bakes it: apps/parallax/vdm_source);
-    // build_scene leaves it empty, and renderers refuse vdm without it.
-    std::shared_ptr<const VdmTextures> vdm;
+    // The baked data of the kinds the technique reads (src/bake/bakers.hpp loads or bakes it);
+    // build_scene leaves it empty, and renderers refuse a technique without its data.
+    BakedDataSet baked;
 };
 
 Scene build_scene(const SceneDescription& description);
+
+// Throws parallax::Error naming the technique, the data kind and how to make it when the
+// scene's technique reads a kind the scene has not got.
+void require_baked_data(const Scene& scene);
 
 // The shared-code parameter struct for this scene (lod and height_lod are set per pixel by
 // the renderer; height_lod_policy is the scene's).

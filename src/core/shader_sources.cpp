@@ -36,13 +36,17 @@ int line_count(const std::string& text) {
 
 }  // namespace
 
-AssembledGlsl assemble_glsl(const std::string& defines,
-                            const std::vector<std::string>& glue_files) {
+AssembledGlsl assemble_glsl(const std::string& defines, const std::vector<std::string>& glue_files,
+                            const std::vector<std::string>& technique_files) {
     AssembledGlsl a;
     a.source = "#version 450 core\n" + defines;
     std::vector<std::string> files = {"glsl/prelude.glsl"};
-    const std::vector<std::string> shared = shared_shader_names();
-    files.insert(files.end(), shared.begin(), shared.end());
+    for (const std::string& name : shared_shader_names()) {
+        if (name == kPipelineFile) {
+            files.insert(files.end(), technique_files.begin(), technique_files.end());
+        }
+        files.push_back(name);
+    }
     files.insert(files.end(), glue_files.begin(), glue_files.end());
     for (const std::string& name : files) {
         std::string text = shader_file_text(name);
@@ -83,16 +87,11 @@ std::string AssembledGlsl::name_files_in_log(const std::string& log) const {
     return out + log.substr(last);
 }
 
-std::string technique_defines(Technique t) {
-    std::string defines =
-        std::string("#define TECHNIQUE_FUNCTION ") + technique_info(t).glsl_function + "\n";
-    if (t == Technique::vdm) {
-        defines += "#define TECHNIQUE_VDM 1\n";
-    }
-    if (technique_info(t).height_search == HeightSearch::layers) {
-        defines += "#define TECHNIQUE_LAYERED 1\n";
-    }
-    return defines;
+std::string technique_defines(Technique t, const std::string& function) {
+    const TechniqueInfo& info = technique_info(t);
+    const char* shadow = info.glsl_shadow_function ? info.glsl_shadow_function : "no_self_shadow";
+    return "#define trace_technique " + (function.empty() ? info.glsl_function : function) +
+           "\n#define technique_in_shadow " + shadow + "\n";
 }
 
 }  // namespace parallax

@@ -38,15 +38,25 @@ struct AssembledGlsl {
     std::string name_files_in_log(const std::string& log) const;
 };
 
-// "#version 450 core", `defines` (e.g. "#define X 1\n"), the GLSL prelude, every shared file of
-// shared.list in order, then each of `glue_files` (e.g. "glsl/render.frag").
-AssembledGlsl assemble_glsl(const std::string& defines = "",
-                            const std::vector<std::string>& glue_files = {});
+// The shared file that calls the technique (the fragment pipeline): GLSL-only technique
+// variants go above it.
+inline constexpr const char* kPipelineFile = "common/fragment.glsl";
 
-// The defines that make shaders/glsl/render.frag call technique `t`: TECHNIQUE_FUNCTION (its
-// glsl_function), TECHNIQUE_VDM for vdm, whose call takes the table's textures, and
-// TECHNIQUE_LAYERED for a technique that marches in layers (HeightSearch::layers).
-std::string technique_defines(Technique t);
+// "#version 450 core", `defines` (e.g. "#define X 1\n"), the GLSL prelude, every shared file of
+// shared.list in order with `technique_files` (GLSL-only variants of a technique, e.g.
+// "glsl/reference_pom.glsl") just above kPipelineFile, then each of `glue_files` (e.g.
+// "glsl/render.frag").
+AssembledGlsl assemble_glsl(const std::string& defines = "",
+                            const std::vector<std::string>& glue_files = {},
+                            const std::vector<std::string>& technique_files = {});
+
+// The defines that make the fragment pipeline (shaders/common/fragment.glsl) run technique `t`
+// in a GPU program: trace_technique names its glsl_function (or `function` in its place: a
+// GLSL-only variant with the same signature) and technique_in_shadow its glsl_shadow_function
+// (or no_self_shadow). Macros, not wrapper functions: Mesa inlines a function that takes
+// samplers when it compiles the call, so the callee must be defined above the caller, and the
+// techniques are (shared.list puts fragment.glsl last).
+std::string technique_defines(Technique t, const std::string& function = "");
 
 // assemble_glsl(defines, glue_files).source.
 std::string assemble_shared_glsl(const std::string& defines = "",

@@ -8,32 +8,25 @@
 
 namespace parallax::shader {
 
-// A VDM table as the shared code samples it (shaders/techniques/vdm.glsl; src/bake/vdm_textures
-// builds one from a compressed table).
-struct VdmSamplers {
-    sampler2DArray weights;
-    sampler2DArray functions;
-    sampler2DArray silhouette;
-    VdmParams params;
-};
-
-// What a technique reads besides the material and the view: the base surface's shape operator
-// (xx, xy, yy in the tangent frame, 1/uv units; only vdm reads it) and baked tables.
-struct TechniqueExtras {
-    vec3 shape_ts{0.0f};
-    const VdmSamplers* vdm = nullptr;  // required by vdm
-};
-
-// Runs technique `t`'s trace_<name> function from shaders/techniques/. Throws parallax::Error
-// for truth (not shared code) and for vdm without extras.vdm.
+// Runs technique `t`'s trace_<name> function from shaders/techniques/ (p.technique and
+// p.layered are set from `t`; the caller sets p.shape_ts where the technique reads it). Throws
+// parallax::Error for truth (not shared code). `baked` holds the data kinds `t` reads.
 TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p,
-                  const TechniqueExtras& extras = {});
+                  const BakedData& baked = {});
+
+// shaders/common/fragment.glsl: the fragment pipeline, and the registry's dispatch it calls.
+FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint f,
+                              TechniqueParams frame_params, ShadingInputs frame_shading,
+                              LightParams light, bool shadows);
+TraceResult trace_technique(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                            TechniqueParams p);
+bool technique_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
+                         TechniqueParams p, INOUT(int) fetches);
 
 // shaders/techniques/vdm.glsl.
-bool vdm_in_shadow(sampler2DArray weights, sampler2DArray functions, sampler2DArray silhouette,
-                   vec2 hit_uv, float hit_height, vec3 light_ts, vec3 shape_ts, TechniqueParams p,
-                   VdmParams q, INOUT(int) fetches);
 float normal_curvature(vec3 shape_ts, vec2 w);
+bool vdm_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
+                   TechniqueParams p, INOUT(int) fetches);
 
 // shaders/common/footprint.glsl.
 float footprint_lod(vec2 texture_size, vec2 duv_dx, vec2 duv_dy);

@@ -50,8 +50,6 @@ CoarseSurface::CoarseSurface(const Scene& scene) : scene_(&scene) {
     const SceneDescription& d = scene.description;
     eye_ = d.camera.eye();
     texture_size_ = glm::vec2(scene.texture.levels[0].width, scene.texture.levels[0].height);
-    params_ = technique_params(d);
-    layered_ = technique_info(d.technique).height_search == HeightSearch::layers;
     const glm::mat4 view_projection =
         d.camera.projection(float(d.width) / float(d.height)) * d.camera.view();
     triangles_ = transform_mesh(scene, view_projection, d.width, d.height);
@@ -96,9 +94,8 @@ bool CoarseSurface::Tile::fragment_behind(int x, int y, const SurfaceFragment& f
 }
 
 // Fragment setup at the pixel centre: perspective-correct varyings, the re-orthonormalised
-// tangent frame, the view vector, and both levels of detail from the footprint: the uv at the
-// neighbouring pixel
-// centre of the pixel's 2x2 quad, on the same triangle's plane (what a GPU quad's fine
+// tangent frame, the view vector, and the footprint: the uv at the neighbouring pixel centre of
+// the pixel's 2x2 quad, on the same triangle's plane (what a GPU quad's fine
 // derivatives see; rows count from the top here and from the bottom in GL, and an even image
 // height keeps the quads aligned).
 void CoarseSurface::fragment_on(int index, int x, int y, SurfaceFragment& out) const {
@@ -113,10 +110,10 @@ void CoarseSurface::fragment_on(int index, int x, int y, SurfaceFragment& out) c
     };
     // GL's fine derivatives (dFdxFine, dFdyFine) difference the two pixels of the pixel's 2x2
     // quad: forward from an even column or row, backward from an odd one. The same here.
-    const glm::vec2 duv_dx = x % 2 == 0 ? uv_at(centre + glm::vec2(1.0f, 0.0f)) - f.uv
-                                        : f.uv - uv_at(centre - glm::vec2(1.0f, 0.0f));
-    const glm::vec2 duv_dy = y % 2 == 0 ? uv_at(centre + glm::vec2(0.0f, 1.0f)) - f.uv
-                                        : f.uv - uv_at(centre - glm::vec2(0.0f, 1.0f));
+    out.duv_dx = x % 2 == 0 ? uv_at(centre + glm::vec2(1.0f, 0.0f)) - f.uv
+                            : f.uv - uv_at(centre - glm::vec2(1.0f, 0.0f));
+    out.duv_dy = y % 2 == 0 ? uv_at(centre + glm::vec2(0.0f, 1.0f)) - f.uv
+                            : f.uv - uv_at(centre - glm::vec2(0.0f, 1.0f));
 
     out.world_position = f.world_position;
     out.normal = glm::normalize(f.normal);
@@ -131,9 +128,7 @@ void CoarseSurface::fragment_on(int index, int x, int y, SurfaceFragment& out) c
     out.eye_distance = glm::length(to_eye);
     out.to_eye = to_eye / out.eye_distance;
     out.view_ts = to_tangent_space(out, out.to_eye);
-    out.lod = shader::footprint_lod(texture_size_, duv_dx, duv_dy);
-    out.height_lod =
-        shader::pixel_height_lod(texture_size_, duv_dx, duv_dy, out.view_ts, params_, layered_);
+    out.lod = shader::footprint_lod(texture_size_, out.duv_dx, out.duv_dy);
 }
 
 }  // namespace parallax

@@ -1,6 +1,6 @@
 // The coarse mesh as the renderers see it per pixel: vertex stage, tile binning and visibility
 // (rasterizer.hpp), then, for each covered pixel, the fragment a technique starts from: the
-// interpolated tangent frame, the view vector in tangent space and the two levels of detail. Both
+// interpolated tangent frame, the view vector in tangent space and the pixel's footprint. Both
 // the technique renderer and the ground truth use it, so they agree on every input but the hit.
 #pragma once
 
@@ -23,8 +23,9 @@ struct SurfaceFragment {
     glm::vec3 to_eye;    // unit, world space
     glm::vec3 view_ts;   // to_eye in the tangent frame
     float eye_distance;  // eye to world_position
+    glm::vec2 duv_dx;    // uv difference to the neighbouring pixel of the 2x2 quad, along x
+    glm::vec2 duv_dy;    // and y (GL's fine derivatives): the footprint
     float lod;           // shading's level: footprint_lod (shaders/common/footprint.glsl)
-    float height_lod;    // the technique's height fetches: pixel_height_lod, by the scene's policy
     glm::vec3 shape_ts;  // shape operator in the tangent frame, 1/uv units (mesh.hpp)
     int triangle;        // the screen triangle it lies on, and its depth there: where to look
     float ndc_depth;     // for the fragment behind it when a technique discards this one
@@ -66,8 +67,6 @@ class CoarseSurface {
     const Scene* scene_;
     glm::vec3 eye_;
     glm::vec2 texture_size_;
-    shader::TechniqueParams params_;  // of the scene's technique, for pixel_height_lod
-    bool layered_;                    // the technique marches in layers (HeightSearch::layers)
     std::vector<ScreenTriangle> triangles_;
     TileBins bins_;
 };

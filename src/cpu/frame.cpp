@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "core/frame_shading.hpp"
 #include "core/scene.hpp"
-#include "cpu/cpu_renderer.hpp"
 
 namespace parallax {
 

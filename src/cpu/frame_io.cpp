@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "bake/vdm_textures.hpp"
 #include "core/atomic_file.hpp"
 #include "core/color.hpp"
 #include "core/error.hpp"
@@ -62,20 +61,12 @@ json frame_sidecar(const Scene& scene, const Frame& frame, const FrameOutputs& o
     const glm::vec3 eye = scene.description.camera.eye();
     json technique_json = {
         {"name", technique.name}, {"paper", technique.paper}, {"data", technique.data}};
-    if (scene.description.technique == Technique::vdm && scene.vdm) {
-        // Which table: enough to find or re-bake it (the cache key is made of these).
-        const VdmLayout& l = scene.vdm->layout;
-        technique_json["vdm_table"] = {
-            {"size", l.size},
-            {"polar_count", l.polar_count},
-            {"azimuth_count", l.azimuth_count},
-            {"curvature_count", l.curvature_count},
-            {"max_polar_degrees", l.max_polar * 180.0 / 3.14159265358979},
-            {"max_curvature", l.max_curvature},
-            {"depth_scale", l.depth_scale},
-            {"rank", scene.vdm->rank},
-            {"silhouette_rank", scene.vdm->silhouette_rank},
-            {"material_hash", scene.vdm->material_hash}};
+    // Which baked tables: enough to find or re-bake them (their cache keys are made of these).
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        const auto& data = scene.baked[std::size_t(kind.id)];
+        if (technique.reads(kind.id) && data) {
+            technique_json[kind.sidecar_key] = data->describe();
+        }
     }
     return {
         {"parallax_version", PARALLAX_VERSION},

@@ -600,9 +600,8 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
              "CPU. PSNR and SSIM compare with the truth's colour from <b>{}&times;{} rays per "
              "pixel</b> (--truth-spp {}), uv and coverage with its pixel-centre ray.</p>\n",
              html_escape(result.renderer),
-             spec.backend == SweepBackend::gpu
-                 ? " (ms per frame: the draw, uploads and the read-back)"
-                 : "",
+             spec.backend == Backend::gpu ? " (ms per frame: the draw, uploads and the read-back)"
+                                          : "",
              spec.truth_spp, spec.truth_spp, spec.truth_spp)
       << summary_table(summary) << "<h2 id=\"frontier\">Cost and quality</h2>\n"
       << "<p>Mean uv error against mean technique fetches per pixel. Filled markers, joined by "

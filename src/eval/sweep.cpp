@@ -8,18 +8,16 @@
 
 #include <fmt/format.h>
 
-#include "bake/vdm_source.hpp"
 #include "core/animation.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/scene.hpp"
-#include "cpu/cpu_renderer.hpp"
 #include "cpu/frame_io.hpp"
+#include "eval/frame_renderer.hpp"
 #include "eval/heatmap.hpp"
 #include "eval/shimmer.hpp"
-#include "gpu/gpu_renderer.hpp"
 #include "truth/truth_renderer.hpp"
 
 namespace parallax {
@@ -33,23 +31,6 @@ constexpr float kShowcaseElevation = 30.0f;
 constexpr float kOrbitSwingDegrees = 30.0f;
 constexpr int kAnimationFrameMs = 80;
 constexpr int kMaxAnimationFrames = 1000;
-
-// Draws the technique frames on the sweep's backend: one GpuRenderer for the whole sweep, so
-// the programs are compiled once and the mesh and texture are uploaded once per surface.
-class TechniqueRenderer {
-  public:
-    explicit TechniqueRenderer(SweepBackend backend) {
-        if (backend == SweepBackend::gpu) {
-            gpu_ = std::make_unique<GpuRenderer>();
-        }
-    }
-
-    Frame render(const Scene& scene) { return gpu_ ? gpu_->render(scene) : render_cpu(scene); }
-    std::string describe() const { return gpu_ ? "gpu (" + gpu_->renderer() + ")" : "cpu"; }
-
-  private:
-    std::unique_ptr<GpuRenderer> gpu_;
-};
 
 std::vector<Technique> shared_techniques() {
     std::vector<Technique> techniques;
@@ -248,7 +229,7 @@ std::vector<ImageF> render_orbit(Scene& scene, const SweepSpec& spec,
 }
 
 void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& spec,
-                       const std::vector<SweepVariant>& variants, TechniqueRenderer& renderer,
+                       const std::vector<SweepVariant>& variants, FrameRenderer& renderer,
                        const std::filesystem::path& anim_dir, ProgressLine& progress,
                        SweepResult& result) {
     scene.description.width = spec.animation_width;
@@ -271,10 +252,6 @@ void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& s
 }
 
 }  // namespace
-
-const char* backend_name(SweepBackend backend) {
-    return backend == SweepBackend::gpu ? "gpu" : "cpu";
-}
 
 SweepSpec quick_sweep() {
     SweepSpec s;
@@ -438,7 +415,7 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
             }
         } else {
             with_policies(t, 0, 0, "");
-            if (t == Technique::vdm) {
+            if (technique_info(t).shadow != nullptr) {  // its own shadow method, in shared code
                 variants.push_back({t, 0, 0, "shadows", true});
             }
         }
@@ -454,7 +431,11 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                       std::FILE* progress_out) {
     validate(spec);
     const Clock::time_point start = Clock::now();
-    TechniqueRenderer renderer(spec.backend);
+    BakeSettings bake;
+    bake.vdm_bake.layout = spec.vdm_layout;
+    bake.vdm_compress = spec.vdm_compress;
+    bake.log = nullptr;  // the sweep's own progress line is showing
+    FrameRenderer renderer(spec.backend, {}, bake);
     const std::filesystem::path image_dir = report_dir / "images";
     const std::filesystem::path anim_dir = report_dir / "anim";
     std::filesystem::create_directories(image_dir);
@@ -469,27 +450,21 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
     SweepResult result;
     result.renderer = renderer.describe();
     result.showcase = spec.materials[0] + "/" + spec.meshes[0] + " " + degrees(kShowcaseElevation);
-    const bool any_vdm = std::find(spec.techniques.begin(), spec.techniques.end(),
-                                   Technique::vdm) != spec.techniques.end();
+    DataKinds baked_kinds = 0;  // of every technique swept: attached once per surface
+    for (const Technique t : spec.techniques) {
+        baked_kinds |= technique_info(t).baked_data;
+    }
     const bool any_shadows = std::any_of(variants.begin(), variants.end(),
                                          [](const SweepVariant& v) { return v.shadows; });
     for (const std::string& material : spec.materials) {
-        std::shared_ptr<const VdmTextures> vdm_table;
-        if (any_vdm) {
-            progress.note("VDM table of " + material + " (baked once, then from the cache)");
-            VdmSourceOptions options;
-            options.bake.layout = spec.vdm_layout;
-            options.compress = spec.vdm_compress;
-            options.log = nullptr;  // the sweep's own progress line is showing
-            vdm_table = vdm_for_scene(
-                build_scene(view_description(spec, material, spec.meshes[0], spec.elevations[0])),
-                options);
-        }
         for (const std::string& mesh : spec.meshes) {
             const std::string surface = material + "/" + mesh;
-            progress.note("building truth " + surface);
             Scene scene = build_scene(view_description(spec, material, mesh, spec.elevations[0]));
-            scene.vdm = vdm_table;
+            if (baked_kinds != 0) {
+                progress.note("baked data of " + material + " (baked once, then from the cache)");
+                renderer.attach_baked_data(scene, baked_kinds);
+            }
+            progress.note("building truth " + surface);
             const Clock::time_point build_start = Clock::now();
             const TruthScene truth(scene);
             result.truth_build_seconds += seconds_since(build_start);

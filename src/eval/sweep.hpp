@@ -14,19 +14,12 @@
 
 #include "bake/vdm_compress.hpp"
 #include "bake/vdm_table.hpp"
+#include "core/backend.hpp"
 #include "core/height_lod.hpp"
 #include "core/techniques.hpp"
 #include "eval/metrics.hpp"
 
 namespace parallax {
-
-// Where the technique frames are rendered. The truth is always ray traced on the CPU.
-enum class SweepBackend {
-    cpu,  // the CPU reference renderer (src/cpu/)
-    gpu,  // OpenGL 4.5 through EGL (src/gpu/): the GPU's driver, or Mesa llvmpipe without one
-};
-// "cpu" or "gpu", as the --backend flag spells it.
-const char* backend_name(SweepBackend backend);
 
 struct SweepSpec {
     std::vector<Technique> techniques;   // shared-shader techniques only: truth is the reference
@@ -47,7 +40,7 @@ struct SweepSpec {
     int animation_frames = 0;   // orbit animation length; 0: none
     int animation_width = 240;
     int animation_height = 135;
-    SweepBackend backend = SweepBackend::cpu;  // technique frames and their animations
+    Backend backend = Backend::cpu;  // technique frames and their animations
     // Truth's colour from N x N rays per pixel (TruthRenderOptions::spp) in every truth frame
     // and the truth animation: what PSNR, SSIM and shimmer compare against. uv, coverage and
     // shadow metrics use the pixel-centre ray's AOVs whatever N.

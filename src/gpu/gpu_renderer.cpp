@@ -1,15 +1,16 @@
 #include "gpu/gpu_renderer.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <variant>
 
 #include <epoxy/gl.h>
 
-#include "bake/vdm_textures.hpp"
 #include "core/error.hpp"
+#include "core/frame_shading.hpp"
 #include "core/shader_sources.hpp"
-#include "cpu/cpu_renderer.hpp"
 #include "gpu/gl_context.hpp"
 #include "gpu/gl_program.hpp"
 
@@ -46,36 +47,74 @@ struct TextureObject {
     ~TextureObject() { glDeleteTextures(1, &texture); }
 };
 
-// A VDM table's three array textures on the GPU (src/bake/vdm_textures.hpp), and which table.
-struct VdmObjects {
-    GLuint textures[3] = {};  // weights, functions, silhouette: texture units 1, 2, 3
-    // Held, so no other table can take its address while these are on the GPU.
-    std::shared_ptr<const VdmTextures> table;
+// One kind of baked data on the GPU: its slots' textures (BakedTextures::slots), and which
+// object they came from.
+struct BakedObjects {
+    std::vector<GLuint> textures;
+    std::vector<GLenum> targets;  // GL_TEXTURE_2D or GL_TEXTURE_2D_ARRAY, by slot
+    // Held, so no other object can take its address while these are on the GPU.
+    std::shared_ptr<const BakedTextures> data;
 
-    VdmObjects() = default;
-    VdmObjects(const VdmObjects&) = delete;
-    VdmObjects& operator=(const VdmObjects&) = delete;
-    ~VdmObjects() { glDeleteTextures(3, textures); }
+    BakedObjects() = default;
+    BakedObjects(const BakedObjects&) = delete;
+    BakedObjects& operator=(const BakedObjects&) = delete;
+    ~BakedObjects() { glDeleteTextures(GLsizei(textures.size()), textures.data()); }
 };
 
-std::unique_ptr<VdmObjects> upload_vdm(const std::shared_ptr<const VdmTextures>& shared) {
-    const VdmTextures& table = *shared;
-    auto o = std::make_unique<VdmObjects>();
-    o->table = shared;
-    glGenTextures(3, o->textures);
-    const Texture2DArray* arrays[3] = {&table.weights, &table.functions, &table.silhouette};
-    for (int i = 0; i < 3; ++i) {
-        const Texture2DArray& a = *arrays[i];
-        glBindTexture(GL_TEXTURE_2D_ARRAY, o->textures[i]);
-        glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, a.width, a.height, a.layers);
-        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, a.width, a.height, a.layers, GL_RGBA,
-                        GL_FLOAT, a.texels.data());
-        const auto wrap = [](Wrap w) { return w == Wrap::repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE; };
-        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, wrap(a.wrap_s));
-        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, wrap(a.wrap_t));
-        const GLint filter = a.filter == Filter::linear ? GL_LINEAR : GL_NEAREST;
-        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
-        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
+GLint gl_wrap(Wrap w) {
+    return w == Wrap::repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+}
+
+// The CPU's own mip chain, level by level, so both sides sample identical texels; sampler
+// state as in Texture2D. Into the texture bound to GL_TEXTURE_2D.
+void upload_texture_2d(const Texture2D& t) {
+    const GLsizei levels = GLsizei(t.levels.size());
+    glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGBA32F, t.levels[0].width, t.levels[0].height);
+    for (GLsizei i = 0; i < levels; ++i) {
+        glTexSubImage2D(GL_TEXTURE_2D, i, 0, 0, t.levels[i].width, t.levels[i].height, GL_RGBA,
+                        GL_FLOAT, t.levels[i].texels.data());
+    }
+    const bool linear = t.filter == Filter::linear;
+    GLint min_filter = linear ? GL_LINEAR : GL_NEAREST;
+    if (t.mip_filter == MipFilter::nearest) {
+        min_filter = linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+    } else if (t.mip_filter == MipFilter::linear) {
+        min_filter = linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(t.wrap));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(t.wrap));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, linear ? GL_LINEAR : GL_NEAREST);
+}
+
+// Into the texture bound to GL_TEXTURE_2D_ARRAY (one level).
+void upload_texture_2d_array(const Texture2DArray& a) {
+    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, a.width, a.height, a.layers);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, a.width, a.height, a.layers, GL_RGBA, GL_FLOAT,
+                    a.texels.data());
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, gl_wrap(a.wrap_s));
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, gl_wrap(a.wrap_t));
+    const GLint filter = a.filter == Filter::linear ? GL_LINEAR : GL_NEAREST;
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
+}
+
+std::unique_ptr<BakedObjects> upload_baked(const std::shared_ptr<const BakedTextures>& data) {
+    auto o = std::make_unique<BakedObjects>();
+    o->data = data;
+    for (const BakedSlot& slot : data->slots()) {
+        GLuint texture = 0;
+        glGenTextures(1, &texture);
+        o->textures.push_back(texture);
+        if (const auto* t = std::get_if<const Texture2D*>(&slot.texture)) {
+            o->targets.push_back(GL_TEXTURE_2D);
+            glBindTexture(GL_TEXTURE_2D, texture);
+            upload_texture_2d(**t);
+        } else {
+            o->targets.push_back(GL_TEXTURE_2D_ARRAY);
+            glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
+            upload_texture_2d_array(*std::get<const Texture2DArray*>(slot.texture));
+        }
     }
     return o;
 }
@@ -151,31 +190,13 @@ std::unique_ptr<MeshObjects> upload_mesh(const Mesh& mesh) {
     return o;
 }
 
-// The CPU's own mip chain, level by level, so both sides sample identical texels; sampler
-// state as in Texture2D (repeat, trilinear).
+// The material, on texture unit 0.
 std::unique_ptr<TextureObject> upload_texture(const Texture2D& t) {
     auto o = std::make_unique<TextureObject>();
     glGenTextures(1, &o->texture);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, o->texture);
-    const GLsizei levels = GLsizei(t.levels.size());
-    glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGBA32F, t.levels[0].width, t.levels[0].height);
-    for (GLsizei i = 0; i < levels; ++i) {
-        glTexSubImage2D(GL_TEXTURE_2D, i, 0, 0, t.levels[i].width, t.levels[i].height, GL_RGBA,
-                        GL_FLOAT, t.levels[i].texels.data());
-    }
-    const GLint wrap = t.wrap == Wrap::repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-    const bool linear = t.filter == Filter::linear;
-    GLint min_filter = linear ? GL_LINEAR : GL_NEAREST;
-    if (t.mip_filter == MipFilter::nearest) {
-        min_filter = linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
-    } else if (t.mip_filter == MipFilter::linear) {
-        min_filter = linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, linear ? GL_LINEAR : GL_NEAREST);
+    upload_texture_2d(t);
     return o;
 }
 
@@ -235,6 +256,9 @@ void set_uniforms(GLuint program, const Scene& scene) {
     glUniform1i(at("u_params.min_layers"), p.min_layers);
     glUniform1i(at("u_params.max_layers"), p.max_layers);
     glUniform1i(at("u_params.iterations"), p.iterations);
+    glUniform1i(at("u_params.technique"), p.technique);
+    glUniform1i(at("u_params.layered"), p.layered ? 1 : 0);
+    glUniform3fv(at("u_params.shape_ts"), 1, &p.shape_ts[0]);
 
     const shader::ShadingInputs s = frame_shading_inputs(scene);
     glUniform3fv(at("u_shading.ambient"), 1, &s.ambient[0]);
@@ -244,19 +268,27 @@ void set_uniforms(GLuint program, const Scene& scene) {
     glUniform1i(at("u_shading.bump"), s.bump ? 1 : 0);
     glUniform1f(at("u_shading.light_visibility"), s.light_visibility);
 
-    if (d.technique == Technique::vdm) {
-        const shader::VdmParams& q = scene.vdm->params;
-        glUniform1i(at("u_vdm.polar_count"), q.polar_count);
-        glUniform1i(at("u_vdm.azimuth_count"), q.azimuth_count);
-        glUniform1i(at("u_vdm.curvature_count"), q.curvature_count);
-        glUniform1i(at("u_vdm.groups"), q.groups);
-        glUniform1i(at("u_vdm.silhouette_groups"), q.silhouette_groups);
-        glUniform1f(at("u_vdm.max_polar"), q.max_polar);
-        glUniform1f(at("u_vdm.max_curvature"), q.max_curvature);
-        glUniform1f(at("u_vdm.shadow_bias"), q.shadow_bias);
-        glUniform1i(at("u_vdm_shadows"), d.shadows ? 1 : 0);
+    glUniform1i(at("u_shadows"), runs_shared_shadows(scene) ? 1 : 0);
+    // Every kind present: its slots on its texture units, then its other members.
+    for (const std::shared_ptr<const BakedTextures>& data : scene.baked) {
+        if (!data) {
+            continue;
+        }
+        const DataKindInfo& kind = data_kind_info(data->kind());
+        const std::string prefix = std::string("u_baked.") + kind.glsl_member + ".";
+        int unit = kind.first_texture_unit;
+        for (const BakedSlot& slot : data->slots()) {
+            glUniform1i(at((prefix + slot.glsl_name).c_str()), unit++);
+        }
+        for (const BakedUniform& u : data->uniforms()) {
+            const GLint location = at((prefix + u.glsl_name).c_str());
+            if (const int* i = std::get_if<int>(&u.value)) {
+                glUniform1i(location, *i);
+            } else {
+                glUniform1f(location, std::get<float>(u.value));
+            }
+        }
     }
-
     const shader::LightParams light = light_params(d.light);
     glUniform1i(at("u_light.kind"), light.kind);
     glUniform3fv(at("u_light.vector"), 1, &light.vector[0]);
@@ -283,7 +315,7 @@ struct GpuRenderer::GlObjects {
     std::unique_ptr<MeshObjects> mesh;
     std::unique_ptr<TextureObject> texture;
     std::unique_ptr<FramebufferObjects> framebuffer;
-    std::unique_ptr<VdmObjects> vdm;
+    std::array<std::unique_ptr<BakedObjects>, kDataKindCount> baked;  // by DataKind
     GLuint query = 0;
     Targets targets;
 
@@ -343,22 +375,23 @@ unsigned GpuRenderer::program_for(Technique technique) {
                     "' has no GPU shader (truth is ray traced on the CPU)");
     }
     const bool replaced = !source_.function.empty();
-    const std::string function = replaced ? source_.function : info.glsl_function;
-    const std::string defines = replaced ? source_.defines : "";
-    const std::string key = replaced ? source_.file + ":" + function + "\n" + defines : function;
+    const std::string defines =
+        replaced ? source_.defines + technique_defines(technique, source_.function)
+                 : technique_defines(technique);
+    const std::string key = (replaced ? source_.file : "") + "\n" + defines;
     const auto found = programs_.find(key);
     if (found != programs_.end()) {
         return found->second;
     }
-    std::vector<std::string> glue = {"glsl/render.frag"};
+    std::vector<std::string> variants;
     if (replaced) {
-        glue.insert(glue.begin(), source_.file);
+        variants.push_back(source_.file);
     }
-    const unsigned program = compile_program(
-        assemble_glsl("", {"glsl/render.vert"}),
-        assemble_glsl(defines + (replaced ? "#define TECHNIQUE_FUNCTION " + function + "\n"
-                                          : technique_defines(technique)),
-                      glue));
+    // Both stages with the defines: Mesa resolves every call of a stage, the fragment
+    // pipeline's too where the vertex stage never runs it.
+    const unsigned program =
+        compile_program(assemble_glsl(defines, {"glsl/render.vert"}, variants),
+                        assemble_glsl(defines, {"glsl/render.frag"}, variants));
     programs_[key] = program;
     return program;
 }
@@ -378,14 +411,12 @@ double GpuRenderer::draw(const Scene& scene) {
         o.texture = upload_texture(scene.texture);
         o.texture->key = key;
     }
-    if (d.technique == Technique::vdm) {
-        if (!scene.vdm) {
-            throw Error("technique 'vdm' needs its table: the scene has none");
-        }
-        // The table object identifies its content: a scene shares one until it gets another.
-        if (!o.vdm || o.vdm->table != scene.vdm) {
-            o.vdm.reset();
-            o.vdm = upload_vdm(scene.vdm);
+    require_baked_data(scene);
+    for (std::size_t k = 0; k < o.baked.size(); ++k) {
+        // The object identifies its content: a scene shares one until it gets another.
+        if (scene.baked[k] && (!o.baked[k] || o.baked[k]->data != scene.baked[k])) {
+            o.baked[k].reset();
+            o.baked[k] = upload_baked(scene.baked[k]);
         }
     }
     if (!o.framebuffer || o.framebuffer->width != d.width || o.framebuffer->height != d.height) {
@@ -415,13 +446,18 @@ double GpuRenderer::draw(const Scene& scene) {
     glBindVertexArray(o.mesh->vao);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, o.texture->texture);
-    if (d.technique == Technique::vdm) {
-        for (int i = 0; i < 3; ++i) {
-            glActiveTexture(GL_TEXTURE1 + i);
-            glBindTexture(GL_TEXTURE_2D_ARRAY, o.vdm->textures[i]);
+    for (std::size_t k = 0; k < o.baked.size(); ++k) {
+        if (!scene.baked[k]) {
+            continue;
         }
-        glActiveTexture(GL_TEXTURE0);
+        const BakedObjects& b = *o.baked[k];
+        const int first = data_kind_info(DataKind(k)).first_texture_unit;
+        for (std::size_t i = 0; i < b.textures.size(); ++i) {
+            glActiveTexture(GLenum(GL_TEXTURE0 + first + int(i)));
+            glBindTexture(b.targets[i], b.textures[i]);
+        }
     }
+    glActiveTexture(GL_TEXTURE0);
     glBeginQuery(GL_TIME_ELAPSED, o.query);
     glDrawElements(GL_TRIANGLES, o.mesh->index_count, GL_UNSIGNED_INT, nullptr);
     glEndQuery(GL_TIME_ELAPSED);

@@ -77,10 +77,12 @@ ProcessResult validate(const testing::TempDir& dir, const std::string& name,
 }
 
 // A fragment shader main() that traces with `function` and shades the result, as the GPU glue
-// does: a sampler uniform, interpolated uv and texture-space vectors, TechniqueParams filled
-// from constants and both levels of detail from the footprint.
+// does: a sampler uniform, the baked data (a struct uniform, which SPIR-V wants located),
+// interpolated uv and texture-space vectors, TechniqueParams filled from constants and both
+// levels of detail from the footprint.
 std::string fragment_main(const TechniqueInfo& info) {
     return std::string(R"(layout(binding = 0) uniform sampler2D u_material;
+layout(location = 3) uniform BakedData u_baked;
 layout(location = 0) in vec2 v_uv;
 layout(location = 1) in vec3 v_view_ts;
 layout(location = 2) in vec3 v_light_ts;
@@ -98,7 +100,7 @@ void main() {
     p.lod = footprint_lod(size, dFdx(v_uv), dFdy(v_uv));
     p.height_lod = pixel_height_lod(size, dFdx(v_uv), dFdy(v_uv), view_ts, p, true);
     TraceResult r = )") +
-           info.glsl_function + R"((u_material, v_uv, view_ts, p);
+           info.glsl_function + R"((u_material, u_baked, v_uv, view_ts, p);
     ShadingInputs s;
     s.view_ts = view_ts;
     s.light_ts = normalize(v_light_ts);

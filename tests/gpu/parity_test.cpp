@@ -78,7 +78,8 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
         Scene scene = build_scene(d);
         // vdm with a small table (64² texels, 2 groups of components): parity, not accuracy,
         // is tested.
-        scene.vdm = testing::small_vdm(scene.texture, scene.material.hash, d.depth_scale, 8, 64);
+        scene.baked[std::size_t(DataKind::vdm)] =
+            testing::small_vdm(scene.texture, scene.material.hash, d.depth_scale, 8, 64);
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
         std::vector<std::pair<Technique, bool>> runs;  // technique, shadows
         for (const TechniqueInfo& t : shader_techniques()) {
@@ -165,18 +166,20 @@ TEST(GpuParity, EveryHeightLodPolicy) {
 
 TEST(GpuProgram, CompileErrorsNameTheFileAndLine) {
     gpu();  // a current context
-    const AssembledGlsl vertex = assemble_glsl("", {"glsl/render.vert"});
-    // An unknown technique function: the error is in the glue's call of it.
+    const std::string pom = technique_defines(Technique::pom);
+    const AssembledGlsl vertex = assemble_glsl(pom, {"glsl/render.vert"});
+    // An unknown technique function: the fragment pipeline's call of it (declared by its
+    // prototype there) fails to link, naming the function.
     try {
-        compile_program(vertex, assemble_glsl("#define TECHNIQUE_FUNCTION trace_no_such_one\n",
-                                              {"glsl/render.frag"}));
+        const std::string unknown = technique_defines(Technique::pom, "trace_no_such_one");
+        compile_program(assemble_glsl(unknown, {"glsl/render.vert"}),
+                        assemble_glsl(unknown, {"glsl/render.frag"}));
         FAIL() << "a call of an undefined function compiled";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("glsl/render.frag:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("trace_no_such_one"), std::string::npos) << e.what();
     }
     // A typo at the start of a shared file is reported at that file's line 1.
-    AssembledGlsl broken =
-        assemble_glsl("#define TECHNIQUE_FUNCTION trace_pom\n", {"glsl/render.frag"});
+    AssembledGlsl broken = assemble_glsl(pom, {"glsl/render.frag"});
     const auto file = std::find_if(broken.files.begin(), broken.files.end(),
                                    [](const auto& f) { return f.second == "common/height.glsl"; });
     ASSERT_NE(file, broken.files.end());

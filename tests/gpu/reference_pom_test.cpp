@@ -114,14 +114,15 @@ TEST(ReferencePom, IsPomWhenItsFetchesUsePomsLevel) {
 
 TEST(ReferencePom, TechniqueSourceReallyReplacesTheFunction) {
     const Scene scene = build_scene(pom_scene("plane", 35.0f));
-    // A function the file does not define: the call in render.frag fails to compile, so the
-    // replacement is what render.frag calls.
+    // A function the file does not define: the fragment pipeline's call of it fails to link,
+    // so the replacement is what the pipeline calls.
     gpu().set_technique_source({kReference.file, "trace_not_in_that_file"});
     try {
         gpu().render(scene);
         ADD_FAILURE() << "an undefined replacement function compiled";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("glsl/render.frag:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("trace_not_in_that_file"), std::string::npos)
+            << e.what();
     }
     gpu().set_technique_source({"glsl/no_such_file.glsl", kReference.function});
     try {

@@ -55,7 +55,7 @@ std::int64_t shadowed(const Frame& f) {
 Comparison compare(SceneDescription d, Technique technique) {
     d.technique = technique;
     Scene scene = build_scene(d);
-    scene.vdm = table();
+    scene.baked[std::size_t(DataKind::vdm)] = table();
     const Frame frame = render_cpu(scene);
     scene.description.technique = Technique::truth;
     const TruthScene truth_scene(scene);

@@ -39,7 +39,8 @@ inline std::shared_ptr<const VdmTextures> small_vdm(const Texture2D& material,
 inline void attach_small_vdm(Scene& scene) {
     const float depth =
         scene.description.depth_scale > 0.0f ? scene.description.depth_scale : 0.05f;
-    scene.vdm = small_vdm(scene.texture, scene.material.hash, std::min(depth, 1.0f));
+    scene.baked[std::size_t(DataKind::vdm)] =
+        small_vdm(scene.texture, scene.material.hash, std::min(depth, 1.0f));
 }
 
 }  // namespace parallax::testing

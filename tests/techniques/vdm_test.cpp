@@ -60,15 +60,14 @@ TEST(Vdm, ConstantHeightOnAFlatBaseIsTheClosedForm) {
     // constant is exact up to float16 (2^-11 relative): tolerance 1e-3 of the offset.
     const float s = 0.05f;
     const VdmTextures table = bake_table(constant_field(0.4f), s, 4);
-    const VdmSamplers vdm = table.samplers();
-    TechniqueExtras extras;
-    extras.vdm = &vdm;
+    BakedData baked;
+    table.attach(baked);
     double worst = 0.0;
     for (float polar : {0.0f, 10.0f, 26.6f, 45.0f, 60.0f, 75.0f, 80.0f, 85.0f, 88.0f}) {
         for (float azimuth : {0.0f, 22.5f, 33.0f, 90.0f, 200.0f, 359.0f}) {
             const vec3 v = view_at(polar, azimuth);
             const vec2 uv0(0.37f, 0.81f);
-            const TraceResult r = trace(Technique::vdm, sampler2D{}, uv0, v, params(s), extras);
+            const TraceResult r = trace(Technique::vdm, sampler2D{}, uv0, v, params(s), baked);
             ASSERT_TRUE(r.hit) << polar << " " << azimuth;
             // safe_view and full_depth_offset (shaders/common/view.glsl) by hand.
             const vec3 bent = normalize(vec3(v.x, v.y, std::max(v.z, MIN_VIEW_COSINE)));
@@ -91,27 +90,26 @@ TEST(Vdm, ConvexBaseHasTheClosedFormSilhouette) {
     // rank-4 silhouette map's error.
     const float s = 0.05f;
     const VdmTextures table = bake_table(constant_field(0.5f), s, 4);
-    const VdmSamplers vdm = table.samplers();
-    TechniqueExtras extras;
-    extras.vdm = &vdm;
-    extras.shape_ts = vec3(4.0f, 0.0f, 4.0f);  // a sphere-like base: 4/uv along every direction
+    BakedData baked;
+    table.attach(baked);
+    TechniqueParams p = params(s);
+    p.shape_ts = vec3(4.0f, 0.0f, 4.0f);  // a sphere-like base: 4/uv along every direction
     const float theta_max = std::asin(0.9f) * 180.0f / kPi;
     for (float azimuth : {0.0f, 45.0f, 100.0f, 270.0f}) {
         const vec2 uv0(0.5f, 0.5f);
-        EXPECT_TRUE(trace(Technique::vdm, sampler2D{}, uv0, view_at(theta_max - 3.0f, azimuth),
-                          params(s), extras)
-                        .hit)
+        EXPECT_TRUE(
+            trace(Technique::vdm, sampler2D{}, uv0, view_at(theta_max - 3.0f, azimuth), p, baked)
+                .hit)
             << azimuth;
-        EXPECT_FALSE(trace(Technique::vdm, sampler2D{}, uv0, view_at(theta_max + 3.0f, azimuth),
-                           params(s), extras)
-                         .hit)
+        EXPECT_FALSE(
+            trace(Technique::vdm, sampler2D{}, uv0, view_at(theta_max + 3.0f, azimuth), p, baked)
+                .hit)
             << azimuth;
     }
     // On the flat base (shape 0) the same views all hit.
-    extras.shape_ts = vec3(0.0f);
+    p.shape_ts = vec3(0.0f);
     EXPECT_TRUE(
-        trace(Technique::vdm, sampler2D{}, vec2(0.5f), view_at(85.0f, 10.0f), params(s), extras)
-            .hit);
+        trace(Technique::vdm, sampler2D{}, vec2(0.5f), view_at(85.0f, 10.0f), p, baked).hit);
 }
 
 TEST(Vdm, EveryInputStaysFiniteAndBounded) {
@@ -129,23 +127,22 @@ TEST(Vdm, EveryInputStaysFiniteAndBounded) {
         return make_texture(image);
     }();
     const VdmTextures table = bake_table(bumpy, 0.05f, 8);
-    const VdmSamplers vdm = table.samplers();
-    const int hit_fetches = 3 * vdm.params.groups + 2 * vdm.params.silhouette_groups;
-    const int miss_fetches = 2 * vdm.params.silhouette_groups;
+    BakedData baked;
+    table.attach(baked);
+    const int hit_fetches = 3 * table.params.groups + 2 * table.params.silhouette_groups;
+    const int miss_fetches = 2 * table.params.silhouette_groups;
     long calls = 0;
     int misses = 0;
     for (const vec3& shape : {vec3(0.0f), vec3(4.0f, 0.0f, 1.0f), vec3(-1e6f, 3.0f, 1e6f),
                               vec3(1e6f, 0.0f, 1e6f), vec3(0.5f, 2.0f, -0.5f)}) {
-        TechniqueExtras extras;
-        extras.vdm = &vdm;
-        extras.shape_ts = shape;
         for (float s : {0.0f, 1e-6f, 0.05f, 1.0f, 10.0f}) {
             for (float polar : {0.0f, 30.0f, 79.9f, 89.9f, 89.999f, 90.0f, 120.0f, 180.0f}) {
                 for (float azimuth : {0.0f, 45.0f, 180.0f, 300.0f}) {
                     for (const vec2& uv0 : {vec2(0.5f), vec2(-123.4f, 5678.9f)}) {
                         const vec3 v = view_at(polar, azimuth);
-                        const TraceResult r =
-                            trace(Technique::vdm, sampler2D{}, uv0, v, params(s), extras);
+                        TechniqueParams p = params(s);
+                        p.shape_ts = shape;
+                        const TraceResult r = trace(Technique::vdm, sampler2D{}, uv0, v, p, baked);
                         ++calls;
                         ASSERT_TRUE(std::isfinite(r.uv.x) && std::isfinite(r.uv.y) &&
                                     std::isfinite(r.height))
@@ -155,8 +152,7 @@ TEST(Vdm, EveryInputStaysFiniteAndBounded) {
                         for (const vec3& light : {vec3(0, 0, 1), normalize(vec3(1, 1, 0.05f)),
                                                   vec3(1, 0, 0), vec3(0, 0, -1)}) {
                             int fetches = 0;
-                            vdm_in_shadow(vdm.weights, vdm.functions, vdm.silhouette, r.uv,
-                                          r.height, light, shape, params(s), vdm.params, fetches);
+                            vdm_in_shadow(sampler2D{}, baked, r, light, p, fetches);
                             EXPECT_LE(fetches, hit_fetches);
                         }
                     }

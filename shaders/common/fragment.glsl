@@ -1,0 +1,72 @@
+// The fragment stage both renderers run, once per covered pixel (DESIGN.md, "Baked data"): the
+// two levels of detail, the technique's trace, the silhouette, the seen point and its depth, the
+// technique's shadow method, and shading at the seen texel. The CPU renderer calls
+// shade_fragment from its pixel loop (src/cpu/cpu_renderer.cpp), the GPU's glue from main
+// (shaders/glsl/render.frag); what differs between them is only how the surface point is
+// interpolated (the rasterizer's job) and where the result goes. Its input and output types are
+// in common/fragment_types.glsl.
+
+// The technique's trace_<name> and its shadow method, by its registry row. A GPU program runs
+// one technique: its defines rename these two to that technique's functions (technique_defines
+// in src/core/shader_sources.cpp), so the prototypes below re-declare those. C++ defines them
+// once, dispatching on p.technique through the registry (src/core/shared_code.cpp).
+TraceResult trace_technique(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                            TechniqueParams p);
+bool technique_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
+                         TechniqueParams p, INOUT(int) fetches);
+
+// The shadow method of a technique that has none in shared code: always lit (validation refuses
+// a scene that asks such a technique for shadows).
+bool no_self_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
+                    TechniqueParams p, INOUT(int) fetches) {
+    return false;
+}
+
+vec3 surface_to_tangent(SurfacePoint f, vec3 world_direction) {
+    return vec3(dot(world_direction, f.tangent), dot(world_direction, f.bitangent),
+                dot(world_direction, f.normal));
+}
+
+// frame_params and frame_shading hold the frame's constants (their per-pixel members are set
+// here); shadows: run the technique's shadow method.
+FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint f,
+                              TechniqueParams frame_params, ShadingInputs frame_shading,
+                              LightParams light, bool shadows) {
+    vec3 view_ts = surface_to_tangent(f, f.to_eye);
+    // Both levels once per pixel, before the search (docs/conventions.md, "Level of detail").
+    TechniqueParams p = frame_params;
+    vec2 texture_size = vec2(textureSize(material, 0));
+    p.lod = footprint_lod(texture_size, f.duv_dx, f.duv_dy);
+    p.height_lod = pixel_height_lod(texture_size, f.duv_dx, f.duv_dy, view_ts, p, p.layered);
+    p.shape_ts = f.shape_ts;
+    TraceResult hit = trace_technique(material, baked, f.uv, view_ts, p);
+
+    FragmentResult r;
+    r.covered = hit.hit;
+    r.color = vec3(0.0f);
+    r.uv = hit.uv;
+    r.depth = 0.0f;
+    r.fetches = hit.fetches;
+    r.shadowed = false;
+    r.shading_fetches = 0;
+    if (!hit.hit) {
+        return r;
+    }
+
+    // The seen point lies (1 - D) s below the coarse surface along the view ray (s in world
+    // units: uv_scale), i.e. that over cos(view angle) further from the eye.
+    float below =
+        (1.0f - hit.height) * p.depth_scale * f.uv_scale / max(view_ts.z, MIN_VIEW_COSINE);
+    vec3 seen = f.position - f.to_eye * below;
+    ShadingInputs s = frame_shading;
+    s.view_ts = view_ts;
+    s.light_ts = surface_to_tangent(f, light_direction(light, seen));
+    s.light_radiance = light_radiance(light, seen);
+    if (shadows) {
+        r.shadowed = technique_in_shadow(material, baked, hit, s.light_ts, p, r.fetches);
+        s.light_visibility = r.shadowed ? 0.0f : 1.0f;
+    }
+    r.color = shade_blinn_phong(material, hit.uv, p.lod, s, r.shading_fetches);
+    r.depth = f.eye_distance + below;
+    return r;
+}

@@ -1,0 +1,48 @@
+#include "bake/bake_cache.hpp"
+
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace parallax {
+
+std::filesystem::path bake_cache_file(const DataKindInfo& kind, std::uint64_t key) {
+    // The XDG base directory spec: XDG_CACHE_HOME if set to an absolute path, else ~/.cache.
+    std::filesystem::path root;
+    const char* xdg = std::getenv("XDG_CACHE_HOME");
+    const char* home = std::getenv("HOME");
+    if (xdg != nullptr && std::filesystem::path(xdg).is_absolute()) {
+        root = xdg;
+    } else if (home != nullptr && *home != '\0') {
+        root = std::filesystem::path(home) / ".cache";
+    } else {
+        throw Error(
+            fmt::format("cannot find a cache folder for {} tables: neither "
+                        "XDG_CACHE_HOME nor HOME is set (pass a table file instead)",
+                        kind.name));
+    }
+    return root / "parallax" / kind.name / (fmt::format("{:016x}", key) + kind.file_extension);
+}
+
+std::shared_ptr<const BakedTextures> load_or_bake(const std::filesystem::path& user_file,
+                                                  const std::filesystem::path& cached,
+                                                  const CachedBake& how, std::FILE* log) {
+    if (!user_file.empty()) {
+        return how.read(user_file);
+    }
+    if (std::filesystem::exists(cached)) {
+        try {
+            return how.read(cached);
+        } catch (const Error& e) {
+            if (log != nullptr) {
+                std::fprintf(log, "parallax: note: %s; baking it again\n", e.what());
+            }
+        }
+    }
+    std::filesystem::create_directories(cached.parent_path());
+    return how.bake(cached);
+}
+
+}  // namespace parallax

@@ -1,0 +1,63 @@
+#include "bake/bakers.hpp"
+
+#include "bake/vdm_source.hpp"
+#include "core/error.hpp"
+
+namespace parallax {
+namespace {
+
+std::shared_ptr<const BakedTextures> vdm_source(const Scene& scene, const BakeSettings& s) {
+    VdmSourceOptions options;
+    options.table_file = s.table_files[std::size_t(DataKind::vdm)];
+    options.bake = s.vdm_bake;
+    options.compress = s.vdm_compress;
+    options.log = s.log;
+    return vdm_for_scene(scene, options);
+}
+
+// The table is baked for the material at the scene's depth scale (the ray geometry depends on
+// it), nothing else of the scene.
+std::string material_and_depth(const Scene& scene) {
+    return std::to_string(scene.material.hash) + "|" +
+           std::to_string(scene.description.depth_scale);
+}
+
+constexpr BakerInfo kBakers[] = {
+    {DataKind::vdm, vdm_source, material_and_depth},
+};
+static_assert(std::size(kBakers) == kDataKindCount, "one baker per DataKind");
+
+}  // namespace
+
+std::span<const BakerInfo> all_bakers() {
+    return kBakers;
+}
+
+const BakerInfo& baker_info(DataKind kind) {
+    const BakerInfo& info = kBakers[std::size_t(kind)];
+    if (info.kind != kind) {
+        throw Error("internal error: the baker table is not in DataKind order");
+    }
+    return info;
+}
+
+void BakedDataSource::attach(Scene& scene) {
+    attach(scene, technique_info(scene.description.technique).baked_data);
+}
+
+void BakedDataSource::attach(Scene& scene, DataKinds kinds) {
+    for (const BakerInfo& baker : kBakers) {
+        const std::size_t k = std::size_t(baker.kind);
+        if ((kinds & data_kind_bit(baker.kind)) == 0 || scene.baked[k]) {
+            continue;
+        }
+        const std::string key = baker.scene_key(scene);
+        if (!last_[k].second || last_[k].first != key) {
+            last_[k].second.reset();  // free the old table before making the next
+            last_[k] = {key, baker.for_scene(scene, settings_)};
+        }
+        scene.baked[k] = last_[k].second;
+    }
+}
+
+}  // namespace parallax

@@ -1,0 +1,58 @@
+// Where each kind of baked data comes from, for commands that render: one row per data kind
+// (next to core/data_kinds.cpp's row), pointing at the kind's source (a table file the user
+// names, else the bake cache, baking on a miss: bake_cache.hpp). A new kind adds its row here.
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+
+#include "bake/vdm_bake.hpp"
+#include "bake/vdm_compress.hpp"
+#include "core/scene.hpp"
+
+namespace parallax {
+
+// Every kind's settings.
+struct BakeSettings {
+    // By DataKind: the table file to read (--<kind>-table); empty: the cache.
+    std::array<std::filesystem::path, kDataKindCount> table_files;
+    VdmBakeOptions vdm_bake;  // its layout's depth_scale is replaced by the scene's
+    VdmCompressOptions vdm_compress;
+    std::FILE* log = stderr;  // progress of a bake and cache notes; null: silent
+};
+
+struct BakerInfo {
+    DataKind kind;
+    // The kind's data for the scene's material and depth, from the file, the cache or a bake.
+    // Throws parallax::Error naming the file and what does not match.
+    std::shared_ptr<const BakedTextures> (*for_scene)(const Scene& scene,
+                                                      const BakeSettings& settings);
+    // What of the scene the data depends on (with the settings): equal keys, the same data.
+    std::string (*scene_key)(const Scene& scene);
+};
+
+std::span<const BakerInfo> all_bakers();
+const BakerInfo& baker_info(DataKind kind);
+
+// Gives scenes the baked data their techniques read, keeping the last table of each kind while
+// its scene key stays the same (other views, lights, sizes, techniques).
+class BakedDataSource {
+  public:
+    explicit BakedDataSource(BakeSettings settings = {}) : settings_(std::move(settings)) {}
+
+    // Fills every empty slot of `scene.baked` of the kinds given (default: those its technique
+    // reads).
+    void attach(Scene& scene);
+    void attach(Scene& scene, DataKinds kinds);
+
+  private:
+    BakeSettings settings_;
+    std::array<std::pair<std::string, std::shared_ptr<const BakedTextures>>, kDataKindCount> last_;
+};
+
+}  // namespace parallax

@@ -1,0 +1,53 @@
+// Baked data ready to render: one container type for every kind (core/data_kinds.hpp), which
+// both renderers bind by slot without knowing the kind. A kind's baker (src/bake/) implements
+// BakedTextures; the scene holds one per kind (BakedDataSet).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/data_kinds.hpp"
+#include "core/shared_types.hpp"
+#include "core/texture.hpp"
+
+namespace parallax {
+
+// One texture of a kind, in the order of its members in the kind's GLSL struct (e.g. VdmTable's
+// weights, functions, silhouette): slot i takes texture unit first_texture_unit + i.
+struct BakedSlot {
+    const char* glsl_name;  // its member, e.g. "weights": the GPU sets u_baked.<kind>.<name>
+    std::variant<const Texture2D*, const Texture2DArray*> texture;
+};
+
+// One non-texture member of a kind's GLSL struct, e.g. "params.polar_count".
+struct BakedUniform {
+    std::string glsl_name;
+    std::variant<int, float> value;
+};
+
+class BakedTextures {
+  public:
+    virtual ~BakedTextures() = default;
+    virtual DataKind kind() const = 0;
+    // The textures, valid while this object lives.
+    virtual std::vector<BakedSlot> slots() const = 0;
+    virtual std::vector<BakedUniform> uniforms() const = 0;
+    // Points this kind's member of `data` at its textures (the CPU's samplers) and parameters.
+    virtual void attach(shader::BakedData& data) const = 0;
+    // What identifies the table (enough to find or re-bake it): the frame sidecar records it
+    // under the kind's sidecar_key.
+    virtual nlohmann::json describe() const = 0;
+};
+
+// The scene's baked data, one slot per kind (index: DataKind); empty where not loaded.
+using BakedDataSet = std::array<std::shared_ptr<const BakedTextures>, kDataKindCount>;
+
+// The CPU's samplers over every kind present.
+shader::BakedData baked_samplers(const BakedDataSet& baked);
+
+}  // namespace parallax

@@ -1,0 +1,48 @@
+#include "core/data_kinds.hpp"
+
+#include "core/error.hpp"
+
+namespace parallax {
+namespace {
+
+constexpr DataKindInfo kDataKinds[] = {
+    // id, name, BakedData member, description, file extension, sidecar key, first texture unit
+    {DataKind::vdm, "vdm", "vdm",
+     "view-dependent displacement table d(u,v,theta,phi,c), factorized (Wang et al. 2003)", ".vdm",
+     "vdm_table", 1},
+};
+static_assert(std::size(kDataKinds) == kDataKindCount, "one row per DataKind");
+
+}  // namespace
+
+std::span<const DataKindInfo> all_data_kinds() {
+    return kDataKinds;
+}
+
+const DataKindInfo& data_kind_info(DataKind k) {
+    const DataKindInfo& info = kDataKinds[int(k)];
+    if (info.id != k) {
+        throw Error("internal error: the data-kind table is not in DataKind order");
+    }
+    return info;
+}
+
+std::string data_kind_names() {
+    std::string names;
+    for (const DataKindInfo& info : kDataKinds) {
+        names += (names.empty() ? "" : ", ") + std::string(info.name);
+    }
+    return names;
+}
+
+DataKind data_kind_from_name(std::string_view name) {
+    for (const DataKindInfo& info : kDataKinds) {
+        if (name == info.name) {
+            return info.id;
+        }
+    }
+    throw Error("unknown data kind '" + std::string(name) +
+                "' (expected one of: " + data_kind_names() + ")");
+}
+
+}  // namespace parallax
