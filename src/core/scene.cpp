@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/technique_parameters.hpp"
 
 namespace parallax {
 
@@ -23,29 +24,30 @@ json scene_to_json(const SceneDescription& s) {
                   {"vector", {s.light.vector.x, s.light.vector.y, s.light.vector.z}},
                   {"color", {s.light.color.r, s.light.color.g, s.light.color.b}},
                   {"intensity", s.light.intensity}};
-    return {{"material", material},
-            {"mesh", s.mesh},
-            {"mesh_segments", s.mesh_segments},
-            {"uv_tiling", s.uv_tiling},
-            {"camera",
-             {{"yaw", s.camera.yaw_deg},
-              {"pitch", s.camera.pitch_deg},
-              {"distance", s.camera.distance},
-              {"fov_y", s.camera.fov_y_deg},
-              {"target", {s.camera.target.x, s.camera.target.y, s.camera.target.z}}}},
-            {"light", light},
-            {"technique", technique_info(s.technique).name},
-            {"depth_scale", s.depth_scale},
-            {"min_layers", s.min_layers},
-            {"max_layers", s.max_layers},
-            {"iterations", s.iterations},
-            {"height_lod", height_lod_info(s.height_lod).name},
-            {"shadows", s.shadows},
-            {"size", {s.width, s.height}},
-            {"shading",
-             {{"ambient", s.shading.ambient},
-              {"specular", s.shading.specular},
-              {"shininess", s.shading.shininess}}}};
+    json scene = {{"material", material},
+                  {"mesh", s.mesh},
+                  {"mesh_segments", s.mesh_segments},
+                  {"uv_tiling", s.uv_tiling},
+                  {"camera",
+                   {{"yaw", s.camera.yaw_deg},
+                    {"pitch", s.camera.pitch_deg},
+                    {"distance", s.camera.distance},
+                    {"fov_y", s.camera.fov_y_deg},
+                    {"target", {s.camera.target.x, s.camera.target.y, s.camera.target.z}}}},
+                  {"light", light},
+                  {"technique", technique_info(s.technique).name},
+                  {"height_lod", height_lod_info(s.height_lod).name},
+                  {"shadows", s.shadows},
+                  {"size", {s.width, s.height}},
+                  {"shading",
+                   {{"ambient", s.shading.ambient},
+                    {"specular", s.shading.specular},
+                    {"shininess", s.shading.shininess}}}};
+    for (const TechniqueParameter& p : technique_parameters()) {
+        // The member's own type: an integer parameter stays a JSON integer.
+        std::visit([&](auto member) { scene[p.key] = s.*member; }, p.field.scene);
+    }
+    return scene;
 }
 
 namespace {
@@ -219,10 +221,9 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
         r.read("technique", name);
         s.technique = technique_from_name(name);
     }
-    r.read("depth_scale", s.depth_scale);
-    r.read("min_layers", s.min_layers);
-    r.read("max_layers", s.max_layers);
-    r.read("iterations", s.iterations);
+    for (const TechniqueParameter& p : technique_parameters()) {
+        std::visit([&](auto member) { r.read(p.key, s.*member); }, p.field.scene);
+    }
     if (r.has("height_lod")) {
         std::string name;
         r.read("height_lod", name);
@@ -288,13 +289,10 @@ Scene build_scene(const SceneDescription& description) {
 
 shader::TechniqueParams technique_params(const SceneDescription& s) {
     shader::TechniqueParams p;
-    p.depth_scale = s.depth_scale;
     p.lod = 0.0f;
     p.height_lod = 0.0f;
     p.height_lod_policy = height_lod_info(s.height_lod).glsl_constant;
-    p.min_layers = s.min_layers;
-    p.max_layers = s.max_layers;
-    p.iterations = s.iterations;
+    copy_parameters(s, p);
     return p;
 }
 

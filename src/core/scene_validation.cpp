@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "core/scene.hpp"
+#include "core/technique_parameters.hpp"
 
 namespace parallax {
 
@@ -168,13 +169,18 @@ void check_light(const Light& light, const Checker& c) {
                "an intensity");
 }
 
+// In table order, so a parameter's `at_least` is checked before the one that depends on it.
 void check_technique(const SceneDescription& s, const Checker& c) {
-    c.in_range(s.depth_scale, 0.0f, 10.0f, "--depth-scale", "depth_scale", "a depth (uv units)");
-    c.in_range(s.min_layers, 1, shader::MAX_LAYERS, "--min-layers", "min_layers", "an integer");
-    c.in_range(s.max_layers, s.min_layers, shader::MAX_LAYERS, "--max-layers", "max_layers",
-               "an integer (>= min layers)");
-    c.in_range(s.iterations, 1, shader::MAX_SLOPE_ITERATIONS, "--iterations", "iterations",
-               "an integer");
+    for (const TechniqueParameter& p : technique_parameters()) {
+        const double min = p.at_least ? parameter_value(technique_parameter(p.at_least), s) : p.min;
+        // In the member's own type, so the message prints the value as the user gave it.
+        std::visit(
+            [&](auto member) {
+                using T = std::remove_cvref_t<decltype(s.*member)>;
+                c.in_range(s.*member, T(min), T(p.max), p.flag, p.key, p.expected);
+            },
+            p.field.scene);
+    }
 }
 
 void check_mesh_and_shading(const SceneDescription& s, const Checker& c) {
