@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <span>
 
 #include <CLI/CLI.hpp>
@@ -27,14 +28,14 @@ struct SceneFlags {
     int segments = 64;
     float uv_tiling = 1.0f;
     std::string size = "1280x720";
-    float depth_scale = 0.05f;
     std::string camera = "30,35,3.2";
     float fov = 40.0f;
     std::string light;
-    int layers = 0;
-    int min_layers = 8;
-    int max_layers = 32;
-    int iterations = 4;
+    // The technique parameters' flags (core/technique_parameters.hpp) write into this one's
+    // members, so their defaults are SceneDescription's.
+    SceneDescription parameters;
+    // The flags that set every parameter of a sweep axis at once (--layers), by axis name.
+    std::map<std::string, int> axis_values;
     std::string height_lod = height_lod_info(kDefaultHeightLod).name;
     std::string shadows;    // --shadows [METHOD]: "" or "own", "vdm", "rays"
     std::string vdm_table;  // --vdm-table FILE (not part of the description: where vdm's data is)

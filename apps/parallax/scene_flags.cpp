@@ -8,6 +8,7 @@
 #include "core/image_io.hpp"
 #include "core/parse.hpp"
 #include "core/procedural_materials.hpp"
+#include "core/technique_parameters.hpp"
 
 namespace parallax::cli {
 
@@ -19,6 +20,26 @@ std::string builtin_material_list() {
         list += (list.empty() ? "" : ", ") + name;
     }
     return list;
+}
+
+// One flag per row of the parameter table, and one per axis of several parameters.
+void add_parameter_flags(CLI::App& app, SceneFlags& flags) {
+    for (const ParameterAxis& axis : parameter_axes()) {
+        if (axis_parameters(axis).size() < 2) {
+            continue;  // the parameter's own flag is the axis's
+        }
+        flags.options.push_back(app.add_option(std::string("--") + axis.name,
+                                               flags.axis_values[axis.name], axis_help(axis)));
+    }
+    for (const TechniqueParameter& p : technique_parameters()) {
+        std::visit(
+            [&](auto member) {
+                flags.options.push_back(
+                    app.add_option(p.flag, flags.parameters.*member, parameter_help(p))
+                        ->capture_default_str());
+            },
+            p.field.scene);
+    }
 }
 
 }  // namespace
@@ -51,9 +72,6 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
                        "Image size WxH, W and H in [1, 16384]; refused when the frame (88 bytes "
                        "per pixel) needs more than half the machine's memory")
             ->capture_default_str());
-    add(app.add_option("--depth-scale", depth_scale,
-                       "Shell depth in uv units: height 0 lies this far below the surface")
-            ->capture_default_str());
     add(app.add_option("--camera", camera,
                        "Orbit camera yaw,pitch,distance: degrees (finite), degrees above the "
                        "xz-plane in [-90, 90], world units in [0.1, 90]")
@@ -63,13 +81,7 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
     add(app.add_option("--light", light,
                        "Light: dir:x,y,z (towards the light, nonzero) or point:x,y,z, coordinates "
                        "in [-10000, 10000], optional 4th number = intensity in [0, 1e6]"));
-    add(app.add_option("--layers", layers, "Sets both --min-layers and --max-layers"));
-    add(app.add_option("--min-layers", min_layers, "steep, pom: layers looking straight down")
-            ->capture_default_str());
-    add(app.add_option("--max-layers", max_layers, "steep, pom: layers at grazing angles")
-            ->capture_default_str());
-    add(app.add_option("--iterations", iterations, "parallax-slope: tangent-plane iterations")
-            ->capture_default_str());
+    add_parameter_flags(app, *this);
     add(app.add_option("--height-lod", height_lod,
                        "Mip level of the techniques' height fetches (shading keeps the footprint's "
                        "level): " +
@@ -147,7 +159,7 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         s = load_scene_file(scene_file, s, &origin);
     }
     // A flag given overrides the file's keys ("light." all of light's): errors then name it.
-    const auto has = [&](const char* name, std::initializer_list<std::string_view> keys) {
+    const auto has = [&](const std::string& name, const std::vector<std::string_view>& keys) {
         if (!given(options, name)) {
             return false;
         }
@@ -192,8 +204,6 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         s.uv_tiling = uv_tiling;
     if (has("--size", {"size"}))
         std::tie(s.width, s.height) = parse_size(size);
-    if (has("--depth-scale", {"depth_scale"}))
-        s.depth_scale = depth_scale;
     if (has("--camera", {"camera.yaw", "camera.pitch", "camera.distance"})) {
         const OrbitCamera parsed = parse_orbit_camera(camera);
         s.camera.yaw_deg = parsed.yaw_deg;
@@ -204,14 +214,22 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         s.camera.fov_y_deg = fov;
     if (has("--light", {"light."}))
         s.light = parse_light(light);
-    if (has("--min-layers", {"min_layers"}))
-        s.min_layers = min_layers;
-    if (has("--max-layers", {"max_layers"}))
-        s.max_layers = max_layers;
-    if (has("--layers", {"min_layers", "max_layers"}))
-        s.min_layers = s.max_layers = layers;
-    if (has("--iterations", {"iterations"}))
-        s.iterations = iterations;
+    for (const TechniqueParameter& p : technique_parameters()) {
+        if (has(p.flag, {p.key})) {
+            set_parameter_value(p, s, parameter_value(p, parameters));
+        }
+    }
+    // After the parameters' own flags: --layers overrides --min-layers.
+    for (const auto& [name, value] : axis_values) {
+        const ParameterAxis& axis = parameter_axis(name);
+        std::vector<std::string_view> keys;
+        for (const TechniqueParameter* p : axis_parameters(axis)) {
+            keys.push_back(p->key);
+        }
+        if (has(std::string("--") + name, keys)) {
+            set_axis_value(axis, s, value);
+        }
+    }
     if (has("--height-lod", {"height_lod"}))
         s.height_lod = height_lod_from_name(height_lod, "--height-lod");
     if (has("--shadows", {"shadows"}))

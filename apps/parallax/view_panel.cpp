@@ -9,14 +9,11 @@
 
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
-#include "core/shared_types.hpp"
+#include "core/technique_parameters.hpp"
 
 namespace parallax::cli {
 namespace {
 
-// The slider's range; --depth-scale accepts up to 10, and such a value shows (and sticks)
-// until the slider is moved, but shells deeper than this are mostly artefacts at any angle.
-constexpr float kMaxDepthScaleSlider = 0.25f;
 constexpr float kItemWidth = 180.0f;  // pixels: sliders and pickers, and the colour bar
 constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;  // also for Ctrl+click typing
 
@@ -70,18 +67,48 @@ void height_lod_picker(HeightLod& policy) {
     }
 }
 
-// Layer counts keep min <= max (validate()), whichever slider moves.
+// The row's slider, labelled by its key; true when the user moved it.
+bool parameter_slider(const TechniqueParameter& p, SceneDescription& s) {
+    std::string label = p.key;  // "min layers"
+    std::replace(label.begin(), label.end(), '_', ' ');
+    const ImGuiSliderFlags flags =
+        kClamp | (p.slider.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+    if (is_integer(p)) {
+        int value = int(parameter_value(p, s));
+        if (!ImGui::SliderInt(label.c_str(), &value, int(p.min), int(p.slider.max), p.slider.format,
+                              flags)) {
+            return false;
+        }
+        set_parameter_value(p, s, value);
+        return true;
+    }
+    float value = float(parameter_value(p, s));
+    if (!ImGui::SliderFloat(label.c_str(), &value, float(p.min), p.slider.max, p.slider.format,
+                            flags)) {
+        return false;
+    }
+    set_parameter_value(p, s, value);
+    return true;
+}
+
+// A parameter bounded below by another (max_layers >= min_layers, validate()) stays valid
+// whichever of the two sliders moves.
 void parameter_sliders(SceneDescription& s) {
-    ImGui::SliderFloat("depth scale", &s.depth_scale, 0.0f, kMaxDepthScaleSlider, "%.3f uv",
-                       kClamp);
-    const ImGuiSliderFlags layers = kClamp | ImGuiSliderFlags_Logarithmic;
-    if (ImGui::SliderInt("min layers", &s.min_layers, 1, shader::MAX_LAYERS, "%d", layers)) {
-        s.max_layers = std::max(s.max_layers, s.min_layers);
+    for (const TechniqueParameter& p : technique_parameters()) {
+        if (!parameter_slider(p, s)) {
+            continue;
+        }
+        const double value = parameter_value(p, s);
+        if (p.at_least) {
+            const TechniqueParameter& lower = technique_parameter(p.at_least);
+            set_parameter_value(lower, s, std::min(parameter_value(lower, s), value));
+        }
+        for (const TechniqueParameter& upper : technique_parameters()) {
+            if (upper.at_least && upper.at_least == std::string_view(p.key)) {
+                set_parameter_value(upper, s, std::max(parameter_value(upper, s), value));
+            }
+        }
     }
-    if (ImGui::SliderInt("max layers", &s.max_layers, 1, shader::MAX_LAYERS, "%d", layers)) {
-        s.min_layers = std::min(s.min_layers, s.max_layers);
-    }
-    ImGui::SliderInt("iterations", &s.iterations, 1, shader::MAX_SLOPE_ITERATIONS, "%d", kClamp);
 }
 
 // Moving either slider makes the light directional (a point light has no single direction).
