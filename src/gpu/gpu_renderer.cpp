@@ -3,12 +3,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <set>
+#include <type_traits>
 
 #include <epoxy/gl.h>
 
 #include "bake/vdm_textures.hpp"
 #include "core/error.hpp"
 #include "core/shader_sources.hpp"
+#include "core/technique_parameters.hpp"
 #include "cpu/cpu_renderer.hpp"
 #include "gpu/gl_context.hpp"
 #include "gpu/gl_program.hpp"
@@ -208,9 +211,13 @@ std::unique_ptr<FramebufferObjects> make_framebuffer(int width, int height) {
     }
     return o;
 }
-void set_uniforms(GLuint program, const Scene& scene) {
+// Records every name it sets in `set`, for the test that no active uniform is left unset.
+void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set) {
     const SceneDescription& d = scene.description;
-    const auto at = [&](const char* name) { return glGetUniformLocation(program, name); };
+    const auto at = [&](const std::string& name) {
+        set.insert(name);
+        return glGetUniformLocation(program, name.c_str());
+    };
     const glm::mat4 view_projection =
         d.camera.projection(float(d.width) / float(d.height)) * d.camera.view();
     const glm::mat3 linear(scene.mesh.model);
@@ -228,13 +235,21 @@ void set_uniforms(GLuint program, const Scene& scene) {
     glUniform3fv(at("u_eye"), 1, &eye[0]);
 
     const shader::TechniqueParams p = technique_params(d);
-    glUniform1f(at("u_params.depth_scale"), p.depth_scale);
     glUniform1f(at("u_params.lod"), 0.0f);
     glUniform1f(at("u_params.height_lod"), 0.0f);
     glUniform1i(at("u_params.height_lod_policy"), p.height_lod_policy);
-    glUniform1i(at("u_params.min_layers"), p.min_layers);
-    glUniform1i(at("u_params.max_layers"), p.max_layers);
-    glUniform1i(at("u_params.iterations"), p.iterations);
+    for (const TechniqueParameter& row : technique_parameters()) {
+        const GLint location = at(std::string("u_params.") + row.field.glsl_name);
+        std::visit(
+            [&](auto member) {
+                if constexpr (std::is_same_v<decltype(p.*member), const float&>) {
+                    glUniform1f(location, p.*member);
+                } else {
+                    glUniform1i(location, p.*member);
+                }
+            },
+            row.field.shader);
+    }
 
     const shader::ShadingInputs s = frame_shading_inputs(scene);
     glUniform3fv(at("u_shading.ambient"), 1, &s.ambient[0]);
@@ -243,6 +258,11 @@ void set_uniforms(GLuint program, const Scene& scene) {
     glUniform1f(at("u_shading.depth_scale"), s.depth_scale);
     glUniform1i(at("u_shading.bump"), s.bump ? 1 : 0);
     glUniform1f(at("u_shading.light_visibility"), s.light_visibility);
+    // render.frag replaces these per fragment, but copying the struct keeps them active: set,
+    // as the CPU passes them (zero), so that every active uniform has a value from here.
+    glUniform3fv(at("u_shading.view_ts"), 1, &s.view_ts[0]);
+    glUniform3fv(at("u_shading.light_ts"), 1, &s.light_ts[0]);
+    glUniform3fv(at("u_shading.light_radiance"), 1, &s.light_radiance[0]);
 
     if (d.technique == Technique::vdm) {
         const shader::VdmParams& q = scene.vdm->params;
@@ -336,6 +356,10 @@ const GpuRenderer::Targets& GpuRenderer::targets() const {
     return objects_->targets;
 }
 
+const std::set<std::string>& GpuRenderer::uniforms_set() const {
+    return uniforms_set_;
+}
+
 unsigned GpuRenderer::program_for(Technique technique) {
     const TechniqueInfo& info = technique_info(technique);
     if (!info.shared_shader) {
@@ -411,7 +435,8 @@ double GpuRenderer::draw(const Scene& scene) {
     glFrontFace(GL_CCW);
 
     glUseProgram(program);
-    set_uniforms(program, scene);
+    uniforms_set_.clear();
+    set_uniforms(program, scene, uniforms_set_);
     glBindVertexArray(o.mesh->vao);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, o.texture->texture);

@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "core/scene.hpp"
@@ -67,10 +68,15 @@ class GpuRenderer {
     // between draws and are replaced only when the scene's mesh (name, segments), material
     // (hash) or image size change, so a viewer can draw every frame; the cache trusts that the
     // mesh and texture are what build_scene makes from those. Leaves the targets' framebuffer
-    // bound, with depth test and back-face culling enabled.
+    // bound, with depth test and back-face culling enabled, and the technique's program in use
+    // with its textures bound.
     double draw(const Scene& scene);
     // The targets of the last draw (all zero before the first).
     const Targets& targets() const;
+    // The names of the uniforms the last draw set with glUniform* (samplers are set by their
+    // layout bindings instead); tests/gpu/uniforms_test.cpp checks that they cover every
+    // active uniform of the program, so a forgotten one cannot read 0 on the GPU only.
+    const std::set<std::string>& uniforms_set() const;
 
     // draw() and read-back into `frame`. frame.stats.gpu_seconds is the draw's GPU time;
     // wall_seconds includes uploads and the read-back.
@@ -86,6 +92,7 @@ class GpuRenderer {
     std::string renderer_;
     TechniqueSource source_;
     std::map<std::string, unsigned> programs_;  // by source (file, function, defines)
+    std::set<std::string> uniforms_set_;
     std::unique_ptr<GlObjects> objects_;
 };
 

@@ -17,7 +17,10 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "core/shader_sources.hpp"
+#include "core/technique_parameters.hpp"
 #include "core/techniques.hpp"
 #include "support/temp_dir.hpp"
 
@@ -76,9 +79,22 @@ ProcessResult validate(const testing::TempDir& dir, const std::string& name,
     return run_command(command + file.string());
 }
 
+// "    p.depth_scale = 0.05f;\n" for every row of the parameter table, at the scene's defaults
+// ("{:#}": a float literal keeps its point, 1.0f, as GLSL requires before the suffix).
+std::string default_parameters() {
+    std::string text;
+    for (const TechniqueParameter& p : technique_parameters()) {
+        text += is_integer(p)
+                    ? fmt::format("    p.{} = {};\n", p.field.glsl_name, int(parameter_default(p)))
+                    : fmt::format("    p.{} = {:#}f;\n", p.field.glsl_name,
+                                  float(parameter_default(p)));
+    }
+    return text;
+}
+
 // A fragment shader main() that traces with `function` and shades the result, as the GPU glue
 // does: a sampler uniform, interpolated uv and texture-space vectors, TechniqueParams filled
-// from constants and both levels of detail from the footprint.
+// with the parameter table's defaults and both levels of detail from the footprint.
 std::string fragment_main(const TechniqueInfo& info) {
     return std::string(R"(layout(binding = 0) uniform sampler2D u_material;
 layout(location = 0) in vec2 v_uv;
@@ -88,16 +104,13 @@ layout(location = 0) out vec4 o_colour;
 
 void main() {
     TechniqueParams p;
-    p.depth_scale = 0.05f;
-    p.min_layers = 8;
-    p.max_layers = 32;
-    p.iterations = 4;
-    p.height_lod_policy = HEIGHT_LOD_STEP;
+)") + default_parameters() +
+           R"(    p.height_lod_policy = HEIGHT_LOD_STEP;
     vec3 view_ts = normalize(v_view_ts);
     vec2 size = vec2(textureSize(u_material, 0));
     p.lod = footprint_lod(size, dFdx(v_uv), dFdy(v_uv));
     p.height_lod = pixel_height_lod(size, dFdx(v_uv), dFdy(v_uv), view_ts, p, true);
-    TraceResult r = )") +
+    TraceResult r = )" +
            info.glsl_function + R"((u_material, v_uv, view_ts, p);
     ShadingInputs s;
     s.view_ts = view_ts;
