@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #include <unistd.h>
@@ -29,7 +30,8 @@ namespace fs = std::filesystem;
 
 struct CompareFlags {
     bool quick = false;
-    std::string techniques, materials, meshes, elevations, layers, iterations, height_lods, size;
+    std::string techniques, materials, meshes, elevations, height_lods, size;
+    std::map<std::string, std::string> axis_values;  // --layers, --iterations: by axis name
     int material_size = 0;
     float depth_scale = 0.0f;
     float yaw = 0.0f;
@@ -40,7 +42,7 @@ struct CompareFlags {
     std::string truth_spp;
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
-    bool has(const char* name) const {
+    bool has(const std::string& name) const {
         return std::any_of(options.begin(), options.end(), [&](const CLI::Option* o) {
             return o->get_name() == name && o->count() > 0;
         });
@@ -135,10 +137,11 @@ SweepSpec describe(const CompareFlags& f) {
         }
         s.elevations = *values;
     }
-    if (f.has("--layers"))
-        s.layers = parse_ints(f.layers, "--layers");
-    if (f.has("--iterations"))
-        s.iterations = parse_ints(f.iterations, "--iterations");
+    for (const auto& [name, text] : f.axis_values) {
+        const std::string flag = "--" + name;
+        if (f.has(flag))
+            s.axis_values[name] = parse_ints(text, flag.c_str());
+    }
     if (f.has("--height-lods"))
         s.height_lods = parse_height_lods(f.height_lods);
     if (f.has("--size"))
@@ -233,13 +236,15 @@ Action add_compare_command(CLI::App& app) {
         "--elevations", flags->elevations,
         "Camera elevations, degrees in (0, 90]" +
             defaults([&](const SweepSpec& s) { return numbers(s.elevations); })));
-    add(compare->add_option("--layers", flags->layers,
-                            "steep, pom: layer counts (each sets min and max)" +
-                                defaults([&](const SweepSpec& s) { return numbers(s.layers); })));
-    add(compare->add_option("--iterations", flags->iterations,
-                            "parallax-slope: iteration counts" + defaults([&](const SweepSpec& s) {
-                                return numbers(s.iterations);
-                            })));
+    for (const ParameterAxis& axis : parameter_axes()) {
+        const std::string sets =
+            axis_parameters(axis).size() > 1 ? " (each sets " + axis_keys(axis) + ")" : "";
+        add(compare->add_option(std::string("--") + axis.name, flags->axis_values[axis.name],
+                                axis_readers(axis, ", ", ", ") + ": " + axis.values + sets +
+                                    defaults([&](const SweepSpec& s) {
+                                        return numbers(s.axis_values.at(axis.name));
+                                    })));
+    }
     add(compare->add_option("--height-lods", flags->height_lods,
                             "Height LOD policies (" + height_lod_names() +
                                 "): each technique with height fetches runs once per policy" +

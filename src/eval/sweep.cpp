@@ -59,12 +59,11 @@ std::vector<Technique> shared_techniques() {
     return techniques;
 }
 
-bool uses_layers(Technique t) {
-    return t == Technique::steep || t == Technique::pom;
-}
-
-bool uses_iterations(Technique t) {
-    return t == Technique::parallax_slope;
+// The spec's values of `axis` (none when the spec does not name it).
+const std::vector<int>& values_of(const SweepSpec& s, const ParameterAxis& axis) {
+    static const std::vector<int> none;
+    const auto found = s.axis_values.find(axis.name);
+    return found == s.axis_values.end() ? none : found->second;
 }
 
 bool uses_height_lod(Technique t) {
@@ -111,17 +110,23 @@ void check_names(const std::vector<std::string>& values, const std::vector<std::
     check_unique(values, flag);
 }
 
-void check_counts(const std::vector<int>& values, int max, const char* flag, bool needed,
-                  const char* users) {
+void check_axis(const SweepSpec& s, const ParameterAxis& axis) {
+    const std::string flag = fmt::format("--{}", axis.name);
+    const std::vector<int>& values = values_of(s, axis);
+    const bool needed = std::any_of(s.techniques.begin(), s.techniques.end(),
+                                    [&](Technique t) { return reads(axis, t); });
     if (needed && values.empty()) {
-        throw Error(fmt::format("{}: the sweep needs at least one value for {}", flag, users));
+        throw Error(fmt::format("{}: the sweep needs at least one value for {}", flag,
+                                axis_readers(axis, ", ", " and ")));
     }
+    const auto [min, max] = axis_range(axis);
     for (const int v : values) {
-        if (v < 1 || v > max) {
-            throw Error(fmt::format("{}: expected integers in [1, {}], got {}", flag, max, v));
+        if (v < min || v > max) {
+            throw Error(
+                fmt::format("{}: expected integers in [{}, {}], got {}", flag, min, max, v));
         }
     }
-    check_unique(values, flag);
+    check_unique(values, flag.c_str());
 }
 
 // The scene of one view; the technique and its parameter are set per variant.
@@ -143,11 +148,8 @@ SceneDescription view_description(const SweepSpec& spec, const std::string& mate
 void set_variant(SceneDescription& d, const SweepVariant& v) {
     d.technique = v.technique;
     d.shadows = v.shadows;
-    if (v.layers > 0) {
-        d.min_layers = d.max_layers = v.layers;
-    }
-    if (v.iterations > 0) {
-        d.iterations = v.iterations;
+    for (const AxisValue& a : v.values) {
+        set_axis_value(*a.axis, d, a.value);
     }
     d.height_lod = v.height_lod;
 }
@@ -211,6 +213,14 @@ class ProgressLine {
     Clock::time_point start_ = Clock::now();
 };
 
+int value_sum(const SweepVariant& v) {
+    int sum = 0;
+    for (const AxisValue& a : v.values) {
+        sum += a.value;
+    }
+    return sum;
+}
+
 // For the animation: the technique's variant with its largest parameter value (the best it
 // can do in the sweep), or its only variant.
 std::vector<SweepVariant> representative_variants(const SweepSpec& spec,
@@ -219,8 +229,7 @@ std::vector<SweepVariant> representative_variants(const SweepSpec& spec,
     for (const Technique t : spec.techniques) {
         const SweepVariant* best = nullptr;
         for (const SweepVariant& v : variants) {
-            if (v.technique == t &&
-                (!best || v.layers + v.iterations > best->layers + best->iterations)) {
+            if (v.technique == t && (!best || value_sum(v) > value_sum(*best))) {
                 best = &v;
             }
         }
@@ -282,8 +291,9 @@ SweepSpec quick_sweep() {
     s.materials = {"bricks", "spikes", "grates"};
     s.meshes = {"plane", "sphere"};
     s.elevations = {90, 60, 30, 15, 5};
-    s.layers = {8, 32};
-    s.iterations = {1, 4};
+    for (const ParameterAxis& axis : parameter_axes()) {
+        s.axis_values[axis.name] = axis.quick_sweep;
+    }
     s.height_lods = {kDefaultHeightLod};
     s.width = 320;
     s.height = 180;
@@ -306,8 +316,9 @@ SweepSpec full_sweep() {
     s.materials = builtin_material_names();
     s.meshes = mesh_names();
     s.elevations = {90, 60, 30, 15, 5};
-    s.layers = {8, 16, 32, 64};
-    s.iterations = {1, 2, 4, 8};
+    for (const ParameterAxis& axis : parameter_axes()) {
+        s.axis_values[axis.name] = axis.full_sweep;
+    }
     s.height_lods = {kDefaultHeightLod};
     s.width = 640;
     s.height = 360;
@@ -348,13 +359,11 @@ void validate(const SweepSpec& s) {
         }
     }
     check_unique(s.elevations, "--elevations");
-    const auto any = [&](bool (*uses)(Technique)) {
-        return std::any_of(s.techniques.begin(), s.techniques.end(), uses);
-    };
-    check_counts(s.layers, shader::MAX_LAYERS, "--layers", any(uses_layers), "steep and pom");
-    check_counts(s.iterations, shader::MAX_SLOPE_ITERATIONS, "--iterations", any(uses_iterations),
-                 "parallax-slope");
-    if (any(uses_height_lod) && s.height_lods.empty()) {
+    for (const ParameterAxis& axis : parameter_axes()) {
+        check_axis(s, axis);
+    }
+    if (std::any_of(s.techniques.begin(), s.techniques.end(), uses_height_lod) &&
+        s.height_lods.empty()) {
         throw Error("--height-lods: the sweep needs at least one policy (one of: " +
                     height_lod_names() + ")");
     }
@@ -382,31 +391,34 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
     for (const Technique t : s.techniques) {
         techniques.push_back(technique_info(t).name);
     }
-    return {{"techniques", techniques},
-            {"materials", s.materials},
-            {"meshes", s.meshes},
-            {"elevations", s.elevations},
-            {"layers", s.layers},
-            {"iterations", s.iterations},
-            {"height_lods", height_lod_list(s)},
-            {"size", {s.width, s.height}},
-            {"yaw", s.yaw},
-            {"distance", s.distance},
-            {"depth_scale", s.depth_scale},
-            {"material_size", s.material_size},
-            {"animation_frames", s.animation_frames},
-            {"animation_size", {s.animation_width, s.animation_height}},
-            {"backend", backend_name(s.backend)},
-            {"truth_spp", s.truth_spp},
-            {"vdm_table",
-             {{"size", s.vdm_layout.size},
-              {"polar_count", s.vdm_layout.polar_count},
-              {"azimuth_count", s.vdm_layout.azimuth_count},
-              {"curvature_count", s.vdm_layout.curvature_count},
-              {"max_polar_degrees", s.vdm_layout.max_polar * 180.0 / std::numbers::pi},
-              {"max_curvature", s.vdm_layout.max_curvature},
-              {"rank", s.vdm_compress.rank},
-              {"silhouette_rank", s.vdm_compress.silhouette_rank}}}};
+    nlohmann::json json = {
+        {"techniques", techniques},
+        {"materials", s.materials},
+        {"meshes", s.meshes},
+        {"elevations", s.elevations},
+        {"height_lods", height_lod_list(s)},
+        {"size", {s.width, s.height}},
+        {"yaw", s.yaw},
+        {"distance", s.distance},
+        {"depth_scale", s.depth_scale},
+        {"material_size", s.material_size},
+        {"animation_frames", s.animation_frames},
+        {"animation_size", {s.animation_width, s.animation_height}},
+        {"backend", backend_name(s.backend)},
+        {"truth_spp", s.truth_spp},
+        {"vdm_table",
+         {{"size", s.vdm_layout.size},
+          {"polar_count", s.vdm_layout.polar_count},
+          {"azimuth_count", s.vdm_layout.azimuth_count},
+          {"curvature_count", s.vdm_layout.curvature_count},
+          {"max_polar_degrees", s.vdm_layout.max_polar * 180.0 / std::numbers::pi},
+          {"max_curvature", s.vdm_layout.max_curvature},
+          {"rank", s.vdm_compress.rank},
+          {"silhouette_rank", s.vdm_compress.silhouette_rank}}}};
+    for (const ParameterAxis& axis : parameter_axes()) {
+        json[axis.name] = values_of(s, axis);
+    }
+    return json;
 }
 
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
@@ -414,33 +426,44 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
     // The policy joins the parameter only where the sweep is not the default policy alone, so
     // the presets' variant names and files stay as they were.
     const bool name_policy = spec.height_lods != std::vector<HeightLod>{kDefaultHeightLod};
-    const auto with_policies = [&](Technique t, int layers, int iterations,
-                                   const std::string& parameter) {
+    const auto with_policies = [&](Technique t, const std::vector<AxisValue>& values) {
+        std::string parameter;
+        for (const AxisValue& a : values) {
+            parameter +=
+                fmt::format("{}{}={}", parameter.empty() ? "" : " ", a.axis->name, a.value);
+        }
         if (!uses_height_lod(t)) {
-            variants.push_back({t, layers, iterations, parameter});
+            variants.push_back({t, values, parameter});
             return;
         }
         for (const HeightLod h : spec.height_lods) {
             const std::string lod =
                 name_policy ? std::string("lod=") + height_lod_info(h).name : "";
             const std::string space = parameter.empty() || lod.empty() ? "" : " ";
-            variants.push_back({t, layers, iterations, parameter + space + lod, false, h});
+            variants.push_back({t, values, parameter + space + lod, false, h});
         }
     };
     for (const Technique t : spec.techniques) {
-        if (uses_layers(t)) {
-            for (const int n : spec.layers) {
-                with_policies(t, n, 0, "layers=" + std::to_string(n));
+        // Every combination of the values of the axes it reads (one axis each, today).
+        std::vector<std::vector<AxisValue>> combinations = {{}};
+        for (const ParameterAxis& axis : parameter_axes()) {
+            if (!reads(axis, t)) {
+                continue;
             }
-        } else if (uses_iterations(t)) {
-            for (const int n : spec.iterations) {
-                with_policies(t, 0, n, "iterations=" + std::to_string(n));
+            std::vector<std::vector<AxisValue>> longer;
+            for (const std::vector<AxisValue>& c : combinations) {
+                for (const int n : values_of(spec, axis)) {
+                    longer.push_back(c);
+                    longer.back().push_back({&axis, n});
+                }
             }
-        } else {
-            with_policies(t, 0, 0, "");
-            if (t == Technique::vdm) {
-                variants.push_back({t, 0, 0, "shadows", true});
-            }
+            combinations = std::move(longer);
+        }
+        for (const std::vector<AxisValue>& values : combinations) {
+            with_policies(t, values);
+        }
+        if (t == Technique::vdm) {
+            variants.push_back({t, {}, "shadows", true});
         }
     }
     return variants;

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "bake/vdm_compress.hpp"
 #include "bake/vdm_table.hpp"
 #include "core/height_lod.hpp"
+#include "core/technique_parameters.hpp"
 #include "core/techniques.hpp"
 #include "eval/metrics.hpp"
 
@@ -33,8 +35,9 @@ struct SweepSpec {
     std::vector<std::string> materials;  // built-in material names
     std::vector<std::string> meshes;
     std::vector<float> elevations;  // camera pitch above the xz-plane, degrees in (0, 90]
-    std::vector<int> layers;        // steep, pom: each value sets both min and max layers
-    std::vector<int> iterations;    // parallax-slope
+    // By sweep axis (core/technique_parameters.hpp: "layers", "iterations"): the values every
+    // technique that reads the axis runs at; each value sets every parameter of the axis.
+    std::map<std::string, std::vector<int>> axis_values;
     // Height LOD policies: every variant of a technique with height fetches (HeightSearch other
     // than none) runs once per policy. The presets hold the default policy alone.
     std::vector<HeightLod> height_lods;
@@ -69,14 +72,20 @@ SweepSpec full_sweep();
 void validate(const SweepSpec& spec);
 nlohmann::json sweep_to_json(const SweepSpec& spec);
 
-// One technique at one value of its parameter; `parameter` is "layers=32", "iterations=4",
-// "shadows" (vdm with its own self-shadowing, measured against truth with shadow rays) or ""
-// for techniques without one; " lod=minor" is appended (or "lod=minor" is the parameter) when
-// the sweep's height LOD policies are other than the default alone.
+// One value of one sweep axis.
+struct AxisValue {
+    const ParameterAxis* axis;
+    int value;
+};
+
+// One technique at one value of each axis it reads; `parameter` is "layers=32", "iterations=4"
+// (the values, space-separated, in table order), "shadows" (vdm with its own self-shadowing,
+// measured against truth with shadow rays) or "" for techniques without one; " lod=minor" is
+// appended (or "lod=minor" is the parameter) when the sweep's height LOD policies are other
+// than the default alone.
 struct SweepVariant {
     Technique technique;
-    int layers = 0;
-    int iterations = 0;
+    std::vector<AxisValue> values;
     std::string parameter;
     bool shadows = false;
     HeightLod height_lod = kDefaultHeightLod;

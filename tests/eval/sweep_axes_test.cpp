@@ -1,0 +1,69 @@
+// compare's sweep axes from the parameter table (core/technique_parameters.hpp): which
+// techniques each applies to, the flag its errors name, and the variants' parameter strings,
+// which results.csv's parameter column and the image names are made of and so must stay as
+// they were before the table.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "eval/sweep.hpp"
+
+namespace parallax {
+namespace {
+
+// docs/compare.md: the quick sweep has 12 variants.
+TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
+    std::vector<std::string> names;
+    for (const SweepVariant& v : sweep_variants(quick_sweep())) {
+        names.push_back(variant_name(technique_info(v.technique).name, v.parameter));
+    }
+    const std::vector<std::string> expected = {"none",
+                                               "bump",
+                                               "parallax",
+                                               "parallax-limited",
+                                               "parallax-slope iterations=1",
+                                               "parallax-slope iterations=4",
+                                               "steep layers=8",
+                                               "steep layers=32",
+                                               "pom layers=8",
+                                               "pom layers=32",
+                                               "vdm",
+                                               "vdm shadows"};
+    EXPECT_EQ(names, expected);
+}
+
+// With several height LOD policies each joins the axis value in the parameter string (as
+// report_test's CSV rows expect); a technique that reads no axis gets one variant per policy.
+TEST(SweepAxes, HeightLodPoliciesJoinTheAxisValue) {
+    SweepSpec s = quick_sweep();
+    s.techniques = {Technique::pom, Technique::parallax};
+    s.axis_values["layers"] = {16};
+    s.height_lods = {HeightLod::level0, HeightLod::step};
+    std::vector<std::string> parameters;
+    for (const SweepVariant& v : sweep_variants(s)) {
+        parameters.push_back(v.parameter);
+    }
+    EXPECT_EQ(parameters, (std::vector<std::string>{"layers=16 lod=level0", "layers=16 lod=step",
+                                                    "lod=level0", "lod=step"}));
+}
+
+TEST(SweepAxes, ErrorsNameTheFlag) {
+    SweepSpec s = quick_sweep();
+    s.axis_values["layers"] = {};
+    try {
+        validate(s);
+        ADD_FAILURE() << "an empty --layers with steep and pom in the sweep";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "--layers: the sweep needs at least one value for steep and pom");
+    }
+    s = quick_sweep();
+    s.axis_values["iterations"] = {0};
+    try {
+        validate(s);
+        ADD_FAILURE() << "--iterations 0";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "--iterations: expected integers in [1, 32], got 0");
+    }
+}
+
+}  // namespace
+}  // namespace parallax
