@@ -1,5 +1,5 @@
-// Little-endian byte packing and FNV-1a 64 for the VDM table file (vdm_file.cpp): explicit
-// shifts, so the file is the same on every host whatever its byte order.
+// Little-endian byte packing and the checksum (FNV-1a 64, core/hash.hpp) for the VDM table file
+// (vdm_file.cpp): explicit shifts, so the file is the same on every host whatever its byte order.
 #pragma once
 
 #include <bit>
@@ -7,18 +7,12 @@
 #include <cstring>
 #include <vector>
 
+#include "core/hash.hpp"
+
 namespace parallax::vdm_file_bytes {
 
-inline constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
-inline constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-inline std::uint64_t fnv1a64(const std::uint8_t* data, std::size_t size,
-                             std::uint64_t hash = kFnvOffsetBasis) {
-    for (std::size_t i = 0; i < size; ++i) {
-        hash = (hash ^ data[i]) * kFnvPrime;
-    }
-    return hash;
-}
+// vdm_file.cpp's name for the project's one hash (core/hash.hpp).
+using parallax::fnv1a64;
 
 class Writer {
   public:

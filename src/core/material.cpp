@@ -8,6 +8,7 @@
 
 #include "core/color.hpp"
 #include "core/error.hpp"
+#include "core/hash.hpp"
 #include "core/image_io.hpp"
 
 namespace parallax {
@@ -59,18 +60,10 @@ void fill_height(ImageF& rgba, const ImageF& source, int channel, bool height_is
 }  // namespace
 
 std::uint64_t material_hash(const ImageF& rgba) {
-    constexpr std::uint64_t kOffsetBasis = 14695981039346656037ull;
-    constexpr std::uint64_t kPrime = 1099511628211ull;
-    std::uint64_t hash = kOffsetBasis;
-    const auto add_word = [&](std::uint32_t word) {
-        for (int byte = 0; byte < 4; ++byte) {
-            hash = (hash ^ ((word >> (8 * byte)) & 0xffu)) * kPrime;
-        }
-    };
-    add_word(std::uint32_t(rgba.width));
-    add_word(std::uint32_t(rgba.height));
+    std::uint64_t hash = fnv1a64_u32(std::uint32_t(rgba.width), kFnv1a64OffsetBasis);
+    hash = fnv1a64_u32(std::uint32_t(rgba.height), hash);
     for (float sample : rgba.samples) {
-        add_word(std::bit_cast<std::uint32_t>(sample));
+        hash = fnv1a64_u32(std::bit_cast<std::uint32_t>(sample), hash);
     }
     return hash;
 }

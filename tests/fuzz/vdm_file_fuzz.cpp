@@ -7,6 +7,7 @@
 
 #include "bake/vdm_file.hpp"
 #include "bake/vdm_file_bytes.hpp"
+#include "core/hash.hpp"
 #include "fuzz_input.hpp"
 
 namespace {
@@ -41,8 +42,8 @@ void fix_checksums(std::vector<std::uint8_t>& bytes) {
     }
     const auto payload = std::size_t(header_bytes);
     put_u64(bytes, kPayloadChecksumOffset,
-            parallax::vdm_file_bytes::fnv1a64(bytes.data() + payload, bytes.size() - payload));
-    put_u64(bytes, payload - 8, parallax::vdm_file_bytes::fnv1a64(bytes.data(), payload - 8));
+            parallax::fnv1a64(bytes.data() + payload, bytes.size() - payload));
+    put_u64(bytes, payload - 8, parallax::fnv1a64(bytes.data(), payload - 8));
 }
 
 }  // namespace
