@@ -10,8 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "bake/vdm_source.hpp"
+#include "core/frame.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame.hpp"
 #include "gpu/gpu_renderer.hpp"
 #include "truth/truth_renderer.hpp"
 

@@ -9,10 +9,10 @@
 #include "core/atomic_file.hpp"
 #include "core/contact_sheet.hpp"
 #include "core/error.hpp"
+#include "core/frame_io.hpp"
 #include "core/html.hpp"
 #include "core/image_io.hpp"
 #include "core/output_folder.hpp"
-#include "cpu/frame_io.hpp"
 #include "frame_renderer.hpp"
 
 namespace parallax::cli {

@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/frame_io.hpp"
 #include "core/staged_files.hpp"
-#include "cpu/frame_io.hpp"
 #include "frame_renderer.hpp"
 
 namespace parallax::cli {

@@ -2,8 +2,8 @@
 // covered pixel, the shared technique code and the shared shading (the GLSL the GPU runs).
 #pragma once
 
+#include "core/frame.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame.hpp"
 
 namespace parallax {
 

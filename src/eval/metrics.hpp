@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/frame.hpp"
 #include "core/glm_config.hpp"
-#include "cpu/frame.hpp"
 
 namespace parallax {
 

@@ -11,8 +11,8 @@
 #include <memory>
 #include <string>
 
+#include "core/frame.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame.hpp"
 
 namespace parallax {
 

@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "core/frame.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame.hpp"
 
 namespace parallax {
 

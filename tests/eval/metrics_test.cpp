@@ -11,7 +11,7 @@
 
 #include "core/color.hpp"
 #include "core/error.hpp"
-#include "cpu/frame_io.hpp"
+#include "core/frame_io.hpp"
 #include "eval/metrics.hpp"
 #include "eval/metrics_ssim.hpp"
 

@@ -16,10 +16,10 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/frame_io.hpp"
 #include "core/scene.hpp"
 #include "core/shader_sources.hpp"
 #include "cpu/cpu_renderer.hpp"
-#include "cpu/frame_io.hpp"
 #include "gpu/gl_program.hpp"
 #include "gpu/gpu_renderer.hpp"
 #include "support/small_vdm.hpp"

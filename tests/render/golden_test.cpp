@@ -12,10 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/frame_io.hpp"
 #include "core/image_io.hpp"
 #include "core/scene.hpp"
 #include "cpu/cpu_renderer.hpp"
-#include "cpu/frame_io.hpp"
 
 namespace parallax {
 namespace {

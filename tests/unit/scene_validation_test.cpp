@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/frame_io.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame_io.hpp"
 #include "support/temp_dir.hpp"
 
 namespace parallax {

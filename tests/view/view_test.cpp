@@ -27,9 +27,9 @@
 #include <epoxy/gl.h>
 
 #include "core/color.hpp"
+#include "core/frame_io.hpp"
 #include "core/image_io.hpp"
 #include "cpu/cpu_renderer.hpp"
-#include "cpu/frame_io.hpp"
 #include "gpu/gpu_renderer.hpp"
 #include "support/run_cli.hpp"
 

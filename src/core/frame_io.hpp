@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/frame.hpp"
 #include "core/scene.hpp"
 #include "core/staged_files.hpp"
-#include "cpu/frame.hpp"
 
 namespace parallax {
 

@@ -1,8 +1,10 @@
-#include "cpu/frame.hpp"
+#include "core/frame.hpp"
 
 #include <algorithm>
 
 #include "core/scene.hpp"
+// kBackground only (a constant, so nothing of cpu is linked): it moves to core with the shading
+// inputs (issue 10, docs/architecture.md "Known back-edges").
 #include "cpu/cpu_renderer.hpp"
 
 namespace parallax {

@@ -1,7 +1,10 @@
-#include "cpu/frame_io.hpp"
+#include "core/frame_io.hpp"
 
 #include <cmath>
 
+// The VDM table's layout fields only (no function of bake is called, so nothing of bake is
+// linked): the sidecar describes baked data generically once core owns the baked-data container
+// (issue 10, docs/architecture.md "Known back-edges").
 #include "bake/vdm_textures.hpp"
 #include "core/atomic_file.hpp"
 #include "core/color.hpp"
