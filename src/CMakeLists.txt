@@ -1,6 +1,6 @@
 # The library: core (GLSL compat, images, materials, meshes, scene), cpu (renderer), truth
 # (Embree ground truth), bake (precomputed technique data: the VDM table), eval (metrics,
-# sweeps, report), gpu, and the shared technique code from shaders/ compiled as C++. Sources are
+# sweeps, report), gpu, embree (the Embree device of truth and bake), and the shared technique code from shaders/ compiled as C++. Sources are
 # globbed per folder so that adding a file to a module needs no edit here; CONFIGURE_DEPENDS
 # re-globs on build.
 file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
@@ -9,6 +9,7 @@ file(GLOB truth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/truth/*.cp
 file(GLOB eval_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
 file(GLOB bake_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bake/*.cpp)
 file(GLOB gpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
+file(GLOB embree_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embree/*.cpp)
 
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 parallax_embed_shaders(${generated_dir}/embedded_shaders.cpp ${PROJECT_SOURCE_DIR}/shaders)
@@ -33,7 +34,7 @@ file(CONFIGURE OUTPUT ${generated_dir}/shared_types.inc CONTENT "${shared_types_
 file(CONFIGURE OUTPUT ${generated_dir}/shared_functions.inc CONTENT "${shared_functions_inc}")
 
 add_library(parallax_core STATIC ${core_sources} ${cpu_sources} ${truth_sources} ${eval_sources}
-            ${bake_sources} ${gpu_sources}
+            ${bake_sources} ${gpu_sources} ${embree_sources}
             ${generated_dir}/embedded_shaders.cpp)
 target_include_directories(parallax_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${generated_dir})
 target_compile_definitions(parallax_core PUBLIC GLM_FORCE_SWIZZLE GLM_FORCE_INTRINSICS GLM_FORCE_CTOR_INIT

@@ -99,7 +99,7 @@ void bake_all(const Texture2D& material, const VdmBakeOptions& options, VdmRawTa
     const VdmLayout& l = options.layout;
     const vdm_bake::HeightGrid grid = vdm_bake::make_height_grid(
         material, l.size, options.vertices_per_texel, double(l.depth_scale));
-    const vdm_bake::BakeDevice device;
+    const EmbreeDevice device("vdm bake");  // one for the whole bake
 
     // The flat base: one mesh for every azimuth (layout.curvature(count / 2 - 1) is 0).
     std::unique_ptr<BentMesh> flat;

@@ -56,7 +56,7 @@ struct Counters {
 
 // Everything a job reads.
 struct BakeInputs {
-    const BakeDevice& device;
+    const EmbreeDevice& device;
     const VdmLayout& layout;
     const VdmBakeOptions& options;
     const HeightGrid& grid;

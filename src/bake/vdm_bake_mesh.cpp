@@ -186,36 +186,7 @@ RegionCells region_cells(const MeshRegion& region, double cell) {
     return cells;
 }
 
-BakeDevice::BakeDevice() {
-    device_ = rtcNewDevice(nullptr);
-    if (device_ == nullptr) {
-        throw Error("vdm bake: Embree could not create a device (error code " +
-                    std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
-    }
-    rtcSetDeviceErrorFunction(device_, on_error, this);
-}
-
-BakeDevice::~BakeDevice() {
-    rtcReleaseDevice(device_);
-}
-
-void BakeDevice::on_error(void* self, RTCError code, const char* message) {
-    auto* device = static_cast<BakeDevice*>(self);
-    const std::lock_guard<std::mutex> lock(device->mutex_);
-    device->last_error_ = message != nullptr ? message : "error code " + std::to_string(int(code));
-}
-
-void BakeDevice::check(const char* what) const {
-    const RTCError code = rtcGetDeviceError(device_);
-    if (code != RTC_ERROR_NONE) {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        throw Error(
-            std::string("vdm bake: Embree failed to ") + what + ": " +
-            (last_error_.empty() ? "error code " + std::to_string(int(code)) : last_error_));
-    }
-}
-
-BentMesh::BentMesh(const BakeDevice& device, const HeightGrid& grid, const MeshRegion& region)
+BentMesh::BentMesh(const EmbreeDevice& device, const HeightGrid& grid, const MeshRegion& region)
     : grid_(grid) {
     const RegionCells cells = region_cells(region, grid.cell);
     // Vertices: the cells' corners, one more column and row than cells.

@@ -11,14 +11,13 @@
 #pragma once
 
 #include <cstdint>
-#include <mutex>
-#include <string>
 #include <vector>
 
 #include <embree3/rtcore.h>
 
 #include "core/glm_config.hpp"
 #include "core/texture.hpp"
+#include "embree/embree_device.hpp"
 
 namespace parallax::vdm_bake {
 
@@ -95,34 +94,13 @@ struct MeshRegion {
     double flat_b(glm::dvec2 uv) const { return glm::dot(uv - centre, w_perp()); }
 };
 
-// One Embree device for the whole bake: its error callback keeps the message of each failing
-// call (under a lock; rtcGetDeviceError is per thread), and check() turns it into a
-// parallax::Error.
-class BakeDevice {
-  public:
-    BakeDevice();
-    ~BakeDevice();
-    BakeDevice(const BakeDevice&) = delete;
-    BakeDevice& operator=(const BakeDevice&) = delete;
-
-    RTCDevice get() const { return device_; }
-    void check(const char* what) const;
-
-  private:
-    static void on_error(void* self, RTCError code, const char* message);
-
-    RTCDevice device_ = nullptr;
-    mutable std::mutex mutex_;
-    std::string last_error_;
-};
-
 // The bent micro-mesh of one region in a BVH. Vertices form the region's bounding grid (index
 // (j - j0) * columns + (i - i0)); only the cells of the region are triangulated, each split
 // along its (i, j)-(i + 1, j + 1) diagonal like the plane's base quad (mesh_shapes.cpp), whose
 // regular barycentric micro-grid truth cuts with edges parallel to it.
 class BentMesh {
   public:
-    BentMesh(const BakeDevice& device, const HeightGrid& grid, const MeshRegion& region);
+    BentMesh(const EmbreeDevice& device, const HeightGrid& grid, const MeshRegion& region);
     ~BentMesh();
     BentMesh(const BentMesh&) = delete;
     BentMesh& operator=(const BentMesh&) = delete;

@@ -2,8 +2,6 @@
 
 #include <limits>
 
-#include "core/error.hpp"
-
 namespace parallax {
 namespace {
 
@@ -20,41 +18,15 @@ const RTCSceneFlags kSceneFlags = RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT
 
 }  // namespace
 
-void EmbreeBvh::on_error(void* self, RTCError code, const char* message) {
-    auto* bvh = static_cast<EmbreeBvh*>(self);
-    bvh->last_error_ = message != nullptr ? message : "error code " + std::to_string(int(code));
-}
-
-bool EmbreeBvh::on_memory(void* self, ssize_t bytes, bool /*post*/) {
-    static_cast<EmbreeBvh*>(self)->embree_bytes_ += std::int64_t(bytes);
-    return true;  // never refuse an allocation: a failed one is an Embree error, reported
-}
-
-void EmbreeBvh::check(const char* what) const {
-    const RTCError code = rtcGetDeviceError(device_);
-    if (code != RTC_ERROR_NONE) {
-        throw Error(
-            std::string("truth: Embree failed to ") + what + ": " +
-            (last_error_.empty() ? "error code " + std::to_string(int(code)) : last_error_));
-    }
-}
-
 EmbreeBvh::EmbreeBvh(const MicroMesh& mesh) {
-    device_ = rtcNewDevice(nullptr);
-    if (device_ == nullptr) {
-        throw Error("truth: Embree could not create a device (error code " +
-                    std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
-    }
     try {
-        rtcSetDeviceErrorFunction(device_, on_error, this);
-        rtcSetDeviceMemoryMonitorFunction(device_, on_memory, this);
-        scene_ = rtcNewScene(device_);
-        check("create a scene");
+        scene_ = rtcNewScene(device_.get());
+        device_.check("create a scene");
         rtcSetSceneFlags(scene_, kSceneFlags);
         rtcSetSceneBuildQuality(scene_, kBuildQuality);
 
-        RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-        check("create the triangle geometry");
+        RTCGeometry geometry = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+        device_.check("create the triangle geometry");
         rtcSetGeometryBuildQuality(geometry, kBuildQuality);
         rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                    mesh.positions.data(), 0, 3 * sizeof(float),
@@ -65,21 +37,20 @@ EmbreeBvh::EmbreeBvh(const MicroMesh& mesh) {
         rtcCommitGeometry(geometry);
         rtcAttachGeometry(scene_, geometry);  // geometry ID 0
         rtcReleaseGeometry(geometry);         // the scene holds it now
-        check("set up the micro-mesh geometry");
+        device_.check("set up the micro-mesh geometry");
         rtcCommitScene(scene_);
-        check("build the BVH");
+        device_.check("build the BVH");
     } catch (...) {
+        // device_ is released by its own destructor.
         if (scene_ != nullptr) {
             rtcReleaseScene(scene_);
         }
-        rtcReleaseDevice(device_);
         throw;
     }
 }
 
 EmbreeBvh::~EmbreeBvh() {
     rtcReleaseScene(scene_);
-    rtcReleaseDevice(device_);
 }
 
 RTCRayHit make_ray_hit(glm::vec3 origin, glm::vec3 direction, float tnear) {

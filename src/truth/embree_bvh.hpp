@@ -1,14 +1,13 @@
 // The micro-mesh in an Embree 3 BVH: one device, one scene, one triangle geometry over the
-// micro-mesh's own buffers (shared, not copied). Embree reports errors through a callback; every
-// call here is checked, and an error becomes a parallax::Error with Embree's message.
+// micro-mesh's own buffers (shared, not copied). Every Embree call here is checked, and an error
+// becomes a parallax::Error with Embree's message (embree/embree_device.hpp).
 #pragma once
 
-#include <atomic>
 #include <cstdint>
-#include <string>
 
 #include <embree3/rtcore.h>
 
+#include "embree/embree_device.hpp"
 #include "truth/micro_mesh.hpp"
 
 namespace parallax {
@@ -30,19 +29,11 @@ class EmbreeBvh {
     RTCScene scene() const { return scene_; }
     // What Embree has allocated (BVH nodes and leaves, in blocks it reserves ahead: an upper
     // bound of what is resident), bytes.
-    std::int64_t memory_bytes() const { return embree_bytes_.load(); }
+    std::int64_t memory_bytes() const { return device_.memory_bytes(); }
 
   private:
-    // Throws parallax::Error if the device recorded an error since the last check.
-    void check(const char* what) const;
-
-    static void on_error(void* self, RTCError code, const char* message);
-    static bool on_memory(void* self, ssize_t bytes, bool post);
-
-    RTCDevice device_ = nullptr;
+    EmbreeDevice device_{"truth"};
     RTCScene scene_ = nullptr;
-    std::string last_error_;  // written by on_error on the thread that made the failing call
-    std::atomic<std::int64_t> embree_bytes_{0};
 };
 
 }  // namespace parallax
