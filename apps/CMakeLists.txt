@@ -4,5 +4,7 @@ add_executable(parallax ${cli_sources})
 # with pkg-config files; libimgui-dev's static library already holds the GLFW and OpenGL 3
 # backends (its headers are under backends/), so nothing of ImGui is compiled here.
 pkg_check_modules(VIEWER REQUIRED IMPORTED_TARGET glfw3 imgui)
-target_link_libraries(parallax PRIVATE parallax_core CLI11::CLI11 PkgConfig::VIEWER)
+# The viewer calls GL itself (epoxy), beside the gpu module.
+target_link_libraries(parallax PRIVATE parallax_library CLI11::CLI11 PkgConfig::VIEWER PkgConfig::EPOXY
+                      fmt::fmt)
 parallax_warnings(parallax)

@@ -10,7 +10,10 @@ function(parallax_test_folder folder label)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${name} PRIVATE parallax_core GTest::gtest_main)
+    # Every module, and the packages tests call directly (to write odd image files, cross-check
+    # with their own rays and decompositions, read GL state).
+    target_link_libraries(${name} PRIVATE parallax_library GTest::gtest_main PNG::PNG OpenEXR::OpenEXR
+                          fmt::fmt TBB::tbb embree Eigen3::Eigen PkgConfig::EPOXY)
     target_compile_definitions(${name} PRIVATE
       PARALLAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       PARALLAX_CLI="$<TARGET_FILE:parallax>"

@@ -8,7 +8,7 @@ set(run_target ${CMAKE_CURRENT_SOURCE_DIR}/run_target.sh)
 
 foreach(target image scene vdm_file)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
-  target_link_libraries(${target}_fuzz PRIVATE parallax_core)
+  target_link_libraries(${target}_fuzz PRIVATE parallax_library)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
   parallax_warnings(${target}_fuzz)
   add_test(NAME fuzz.${target}
