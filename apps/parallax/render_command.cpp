@@ -4,8 +4,9 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/frame_io.hpp"
 #include "core/staged_files.hpp"
-#include "cpu/frame_io.hpp"
+#include "core/frame_io.hpp"
 #include "render_flags.hpp"
 
 namespace parallax::cli {

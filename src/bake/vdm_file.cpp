@@ -18,6 +18,7 @@
 #include "bake/vdm_file_bytes.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/hash.hpp"
 
 namespace parallax {
 namespace {
@@ -250,8 +251,8 @@ Header read_header(std::ifstream& in, std::uint64_t file_bytes, const std::files
     if (rest.size() < header.header_bytes - kFixedHeaderBytes) {
         truncated(path, header.header_bytes, file_bytes, "at least ");
     }
-    std::uint64_t checksum = vdm_file_bytes::fnv1a64(fixed.data(), fixed.size());
-    checksum = vdm_file_bytes::fnv1a64(rest.data(), rest.size() - 8, checksum);
+    std::uint64_t checksum = fnv1a64(fixed.data(), fixed.size());
+    checksum = fnv1a64(rest.data(), rest.size() - 8, checksum);
     Reader tail(rest.data(), rest.size());
     if (header.quantization == VdmQuantization::unorm8) {
         const int components[4] = {header.rank, header.rank, header.silhouette_rank,
@@ -342,7 +343,7 @@ void write_vdm_file(const std::filesystem::path& path, const VdmCompressed& tabl
     header.u32(0);  // reserved: keeps the u64 fields 8-byte aligned
     header.u64(material_hash);
     header.u64(payload.bytes.size());
-    header.u64(vdm_file_bytes::fnv1a64(payload.bytes.data(), payload.bytes.size()));
+    header.u64(fnv1a64(payload.bytes.data(), payload.bytes.size()));
     if (q == VdmQuantization::unorm8) {
         for (const VdmFactorCoding* coding :
              {&table.weight_coding, &table.function_coding, &table.silhouette_weight_coding,
@@ -355,7 +356,7 @@ void write_vdm_file(const std::filesystem::path& path, const VdmCompressed& tabl
             }
         }
     }
-    header.u64(vdm_file_bytes::fnv1a64(header.bytes.data(), header.bytes.size()));
+    header.u64(fnv1a64(header.bytes.data(), header.bytes.size()));
 
     write_file_atomically(path, [&](const std::filesystem::path& temporary) {
         std::ofstream out(temporary, std::ios::binary);
@@ -385,7 +386,7 @@ VdmCompressed read_vdm_file(const std::filesystem::path& path,
         truncated(path, header.header_bytes + header.payload_bytes,
                   header.header_bytes + payload.size(), "");
     }
-    if (vdm_file_bytes::fnv1a64(payload.data(), payload.size()) != header.payload_checksum) {
+    if (fnv1a64(payload.data(), payload.size()) != header.payload_checksum) {
         fail(path, "is damaged: payload checksum mismatch");
     }
     for (const VdmFactorCoding& coding : header.codings) {
@@ -446,7 +447,7 @@ std::filesystem::path vdm_cache_path(std::uint64_t material_hash, const VdmLayou
     key.i32(options.silhouette_rank);
     key.u32(options.quantization == VdmQuantization::float16 ? 0u : 1u);
     key.u8(options.uv_weighted ? 1 : 0);
-    const std::uint64_t hash = vdm_file_bytes::fnv1a64(key.bytes.data(), key.bytes.size());
+    const std::uint64_t hash = fnv1a64(key.bytes.data(), key.bytes.size());
     return bake_cache_file(data_kind_info(DataKind::vdm), hash);
 }
 

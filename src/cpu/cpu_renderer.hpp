@@ -3,9 +3,9 @@
 // shadow method and the shading the GPU runs).
 #pragma once
 
+#include "core/frame.hpp"
 #include "core/frame_shading.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame.hpp"
 
 namespace parallax {
 

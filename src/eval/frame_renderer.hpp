@@ -11,8 +11,8 @@
 
 #include "bake/bakers.hpp"
 #include "core/backend.hpp"
+#include "core/frame.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame.hpp"
 #include "gpu/gpu_renderer.hpp"
 #include "truth/truth_renderer.hpp"
 

@@ -10,11 +10,12 @@
 
 #include "core/animation.hpp"
 #include "core/error.hpp"
+#include "core/frame_io.hpp"
 #include "core/image_io.hpp"
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame_io.hpp"
+#include "core/frame_io.hpp"
 #include "eval/frame_renderer.hpp"
 #include "eval/heatmap.hpp"
 #include "eval/shimmer.hpp"

@@ -12,8 +12,8 @@
 #include <set>
 #include <string>
 
+#include "core/frame.hpp"
 #include "core/scene.hpp"
-#include "cpu/frame.hpp"
 
 namespace parallax {
 

@@ -1,4 +1,4 @@
-#include "cpu/frame_io.hpp"
+#include "core/frame_io.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "cpu/frame.hpp"
+#include "core/frame.hpp"
 
 #include <algorithm>
 
