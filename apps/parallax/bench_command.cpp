@@ -168,8 +168,7 @@ Action add_bench_command(CLI::App& app) {
             throw Error("bench: nothing to time (empty --techniques or --sizes)");
         }
         // The GPU path times draw() alone (no read-back); the CPU path the whole frame.
-        FrameRenderer renderer(parse_backend(flags->backend), {},
-                               bake_settings(flags->scene.vdm_table));
+        FrameRenderer renderer(parse_backend(flags->backend), {}, flags->scene.bake_settings());
         GpuRenderer* const gpu_renderer = renderer.gpu();
         const bool gpu = gpu_renderer != nullptr;
         if (flags->reference_pom && !gpu) {

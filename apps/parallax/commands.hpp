@@ -2,12 +2,14 @@
 // action to run once the command line is parsed.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <span>
 
 #include <CLI/CLI.hpp>
 
+#include "bake/bakers.hpp"
 #include "core/protected_inputs.hpp"
 #include "core/scene.hpp"
 
@@ -37,12 +39,17 @@ struct SceneFlags {
     // The flags that set every parameter of a sweep axis at once (--layers), by axis name.
     std::map<std::string, int> axis_values;
     std::string height_lod = height_lod_info(kDefaultHeightLod).name;
-    std::string shadows;    // --shadows [METHOD]: "" or "own", "vdm", "rays"
-    std::string vdm_table;  // --vdm-table FILE (not part of the description: where vdm's data is)
+    std::string shadows;  // --shadows [METHOD]: "" or "own", "vdm", "rays"
+    // --<kind>-table FILE by DataKind (not part of the description: where baked data comes from;
+    // empty: the cache).
+    std::array<std::string, kDataKindCount> table_files;
 
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
     void add_to(CLI::App& app, bool with_technique);
+    // The material's flags alone (--material, --height-map, --depth-map, --material-size), for
+    // commands that read a material but render no scene (bake).
+    void add_material_to(CLI::App& app);
     // The scene, validated (core/scene_validation.hpp). `rendered`: the techniques a command
     // renders (gallery's and bench's --techniques; empty: the scene's own technique); a flag
     // or key that none of them reads (--vdm-table, --shadows, "shadows") is an error.
@@ -50,6 +57,9 @@ struct SceneFlags {
     // Every file the scene is read from: the flags' and those named inside --scene FILE
     // (`description` is describe()'s), so that no output overwrites one of them.
     ProtectedInputs inputs(const SceneDescription& description) const;
+    // Where the baked data of the commands that render comes from: the table files given, else
+    // the cache.
+    BakeSettings bake_settings() const;
 };
 
 Action add_render_command(CLI::App& app);

@@ -13,7 +13,6 @@
 #include "core/html.hpp"
 #include "core/image_io.hpp"
 #include "core/output_folder.hpp"
-#include "core/frame_io.hpp"
 #include "render_flags.hpp"
 
 namespace parallax::cli {
@@ -121,8 +120,7 @@ Action add_gallery_command(CLI::App& app) {
         }
 
         Scene scene = build_scene(description);
-        FrameRenderer renderer(parse_backend(flags->backend), {},
-                               bake_settings(flags->scene.vdm_table));
+        FrameRenderer renderer(parse_backend(flags->backend), {}, flags->scene.bake_settings());
         std::vector<GalleryEntry> entries;
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const TechniqueInfo& t = *chosen[i];

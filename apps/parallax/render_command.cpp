@@ -6,7 +6,6 @@
 #include "core/error.hpp"
 #include "core/frame_io.hpp"
 #include "core/staged_files.hpp"
-#include "core/frame_io.hpp"
 #include "render_flags.hpp"
 
 namespace parallax::cli {
@@ -76,7 +75,7 @@ Action add_render_command(CLI::App& app) {
         const FrameOutputs temporaries = stage_frame(staged, outputs);
         Scene scene = build_scene(description);
         FrameRenderer renderer(parse_backend(flags->backend), TruthOptions{flags->truth_density},
-                               bake_settings(flags->scene.vdm_table), truth_render);
+                               flags->scene.bake_settings(), truth_render);
         renderer.attach_baked_data(scene);
         const Frame frame = renderer.render(scene);
         write_staged_frame(staged, temporaries, scene, frame, outputs);

@@ -35,10 +35,4 @@ int parse_truth_spp(const std::string& text) {
     return value;
 }
 
-BakeSettings bake_settings(const std::string& vdm_table) {
-    BakeSettings settings;
-    settings.table_files[std::size_t(DataKind::vdm)] = vdm_table;
-    return settings;
-}
-
 }  // namespace parallax::cli

@@ -21,8 +21,4 @@ void add_backend_flag(CLI::App& app, std::string& backend);
 void add_truth_spp_flag(CLI::App& app, std::string& spp, const std::string& defaults);
 int parse_truth_spp(const std::string& text);
 
-// Where the baked data comes from: the table files the scene flags name (--vdm-table), else
-// the cache.
-BakeSettings bake_settings(const std::string& vdm_table);
-
 }  // namespace parallax::cli

@@ -14,6 +14,32 @@ namespace parallax::cli {
 
 namespace {
 
+std::string table_flag(const DataKindInfo& kind) {
+    return std::string("--") + kind.name + "-table";
+}
+
+// "vdm": the techniques that read data kind `k`.
+std::string readers_of(DataKind k) {
+    std::string names;
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (t.reads(k)) {
+            names += (names.empty() ? "" : ", ") + std::string(t.name);
+        }
+    }
+    return names;
+}
+
+// The --shadows methods: every registry row's own ("vdm", "rays").
+std::vector<std::string> shadow_methods() {
+    std::vector<std::string> methods;
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (t.shadow_method != nullptr) {
+            methods.push_back(t.shadow_method);
+        }
+    }
+    return methods;
+}
+
 std::string builtin_material_list() {
     std::string list;
     for (const std::string& name : builtin_material_names()) {
@@ -44,11 +70,8 @@ void add_parameter_flags(CLI::App& app, SceneFlags& flags) {
 
 }  // namespace
 
-void SceneFlags::add_to(CLI::App& app, bool with_technique) {
+void SceneFlags::add_material_to(CLI::App& app) {
     const auto add = [&](CLI::Option* o) { options.push_back(o); };
-    add(app.add_option("--scene", scene_file,
-                       "Scene JSON file (or a frame's sidecar) to start from; flags override it")
-            ->check(CLI::ExistingFile));
     add(app.add_option("--material", material,
                        "Built-in material (" + builtin_material_list() +
                            ") or an image file: RGBA with height in A, or albedo with --height-map")
@@ -58,6 +81,14 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
     add(app.add_flag("--depth-map", depth_map, "The height data stores depth: D = 1 - value"));
     add(app.add_option("--material-size", material_size, "Texels per side of a built-in material")
             ->capture_default_str());
+}
+
+void SceneFlags::add_to(CLI::App& app, bool with_technique) {
+    const auto add = [&](CLI::Option* o) { options.push_back(o); };
+    add(app.add_option("--scene", scene_file,
+                       "Scene JSON file (or a frame's sidecar) to start from; flags override it")
+            ->check(CLI::ExistingFile));
+    add_material_to(app);
     if (with_technique) {
         add(app.add_option("--technique", technique, "Technique: " + technique_names())
                 ->capture_default_str());
@@ -87,15 +118,25 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
                        "level): " +
                            height_lod_names())
             ->capture_default_str());
+    std::string methods;
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (t.shadow_method != nullptr) {
+            methods +=
+                std::string(methods.empty() ? "" : ", ") + t.shadow_method + " (" + t.name + "'s)";
+        }
+    }
     add(app.add_option("--shadows", shadows,
-                       "Self-shadowing in the colour by the technique's own method: vdm (its "
-                       "table test, --technique vdm) or rays (truth's shadow rays); without a "
-                       "value, the technique's own. An error for a technique without one")
+                       "Self-shadowing in the colour by the technique's own method: " + methods +
+                           "; without a value, the technique's own. An error for a technique "
+                           "without one")
             ->expected(0, 1));
-    add(app.add_option("--vdm-table", vdm_table,
-                       "vdm: table file from `parallax bake vdm` (default: bake once into the "
-                       "cache and reuse); an error when vdm is not rendered")
-            ->check(CLI::ExistingFile));
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        add(app.add_option(table_flag(kind), table_files[std::size_t(kind.id)],
+                           readers_of(kind.id) + ": table file from `parallax bake " + kind.name +
+                               "` (default: bake once into the cache and reuse); an error when " +
+                               "no technique that reads it is rendered")
+                ->check(CLI::ExistingFile));
+    }
 }
 
 namespace {
@@ -120,32 +161,51 @@ bool any_of(std::span<const Technique> techniques, const std::function<bool(Tech
 
 // The flags that only some techniques read must reach one of those rendered: otherwise they
 // would be accepted and ignored.
-void check_used(const SceneDescription& s, const SceneOrigin& origin, bool table_given,
-                const std::string& shadow_method, std::span<const Technique> rendered) {
-    if (table_given && !any_of(rendered, [](Technique t) { return t == Technique::vdm; })) {
-        throw Error("--vdm-table: only technique vdm reads a table, and it is not rendered (" +
-                    names_of(rendered) + ")");
+void check_used(const SceneDescription& s, const SceneOrigin& origin,
+                const std::vector<CLI::Option*>& options, const std::string& shadow_method,
+                std::span<const Technique> rendered) {
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        if (given(options, table_flag(kind)) &&
+            !any_of(rendered, [&](Technique t) { return technique_info(t).reads(kind.id); })) {
+            throw Error(table_flag(kind) + ": only " + readers_of(kind.id) +
+                        " reads this table, and it is not rendered (" + names_of(rendered) + ")");
+        }
     }
     if (!shadow_method.empty() && shadow_method != "own") {
+        const std::vector<std::string> methods = shadow_methods();
+        if (std::find(methods.begin(), methods.end(), shadow_method) == methods.end()) {
+            std::string expected;
+            for (const std::string& m : methods) {
+                expected += (expected.empty() ? "" : " or ") + m;
+            }
+            throw Error("--shadows: expected " + expected + " (or no value), got '" +
+                        shadow_method + "'");
+        }
         const auto owns = [&](Technique t) {
             const char* method = technique_info(t).shadow_method;
             return method && shadow_method == method;
         };
-        if (shadow_method != "vdm" && shadow_method != "rays") {
-            throw Error("--shadows: expected vdm or rays (or no value), got '" + shadow_method +
-                        "'");
-        }
         if (!any_of(rendered, owns)) {
+            std::string owners;
+            for (const TechniqueInfo& t : all_techniques()) {
+                if (owns(t.id)) {
+                    owners += (owners.empty() ? "" : ", ") + std::string(t.name);
+                }
+            }
             throw Error("--shadows " + shadow_method + " is the self-shadowing of technique " +
-                        (shadow_method == "vdm" ? "vdm" : "truth") + ", not of " +
-                        names_of(rendered));
+                        owners + ", not of " + names_of(rendered));
         }
     }
     if (s.shadows &&
         !any_of(rendered, [](Technique t) { return technique_info(t).shadow_method != nullptr; })) {
+        std::string owners;
+        for (const TechniqueInfo& t : all_techniques()) {
+            if (t.shadow_method != nullptr) {
+                owners += (owners.empty() ? "" : ", ") + std::string(t.name);
+            }
+        }
         throw Error(origin.name("--shadows", "shadows") +
-                    ": expected a technique that shadows itself (vdm: its table test; truth: "
-                    "shadow rays), got " +
+                    ": expected a technique that shadows itself (" + owners + "), got " +
                     names_of(rendered));
     }
 }
@@ -237,7 +297,7 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
 
     const Technique own[] = {s.technique};
     const std::span<const Technique> techniques = rendered.empty() ? own : rendered;
-    check_used(s, origin, given(options, "--vdm-table"), shadows, techniques);
+    check_used(s, origin, options, shadows, techniques);
     validate(s, origin);
     return s;
 }
@@ -261,8 +321,18 @@ ProtectedInputs SceneFlags::inputs(const SceneDescription& description) const {
     inputs.add(scene_file);
     inputs.add(description.material.albedo);
     inputs.add(description.material.height);
-    inputs.add(vdm_table);
+    for (const std::string& file : table_files) {
+        inputs.add(file);
+    }
     return inputs;
+}
+
+BakeSettings SceneFlags::bake_settings() const {
+    BakeSettings settings;
+    for (std::size_t k = 0; k < table_files.size(); ++k) {
+        settings.table_files[k] = table_files[k];
+    }
+    return settings;
 }
 
 void check_output_path(const std::string& output, const std::string& extension,

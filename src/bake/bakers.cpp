@@ -1,18 +1,45 @@
 #include "bake/bakers.hpp"
 
+#include <fmt/format.h>
+
+#include "bake/vdm_file.hpp"
 #include "bake/vdm_source.hpp"
 #include "core/error.hpp"
 
 namespace parallax {
 namespace {
 
-std::shared_ptr<const BakedTextures> vdm_source(const Scene& scene, const BakeSettings& s) {
+VdmSourceOptions vdm_options(const BakeSettings& s) {
     VdmSourceOptions options;
     options.table_file = s.table_files[std::size_t(DataKind::vdm)];
     options.bake = s.vdm_bake;
     options.compress = s.vdm_compress;
     options.log = s.log;
-    return vdm_for_scene(scene, options);
+    return options;
+}
+
+std::shared_ptr<const BakedTextures> vdm_source(const Scene& scene, const BakeSettings& s) {
+    return vdm_for_scene(scene, vdm_options(s));
+}
+
+std::string vdm_bake_to_file(const Scene& scene, const BakeSettings& s,
+                             const std::filesystem::path& file) {
+    VdmBakeStats stats;
+    const VdmCompressed table = bake_and_compress(scene, vdm_options(s), &stats);
+    write_vdm_file(file, table, scene.material.hash, /*overwrite=*/true);
+    return fmt::format(
+        "vdm: {}, {}² texels x {} directions x {} curvatures, {} rays in {:.1f} s ({:.1f} M "
+        "rays/s), rank {} + {}, {:.2f} MB",
+        scene.material.name, table.layout.size,
+        table.layout.polar_count * table.layout.azimuth_count, table.layout.curvature_count,
+        stats.rays, stats.seconds, double(stats.rays) / stats.seconds * 1e-6, table.rank,
+        table.silhouette_rank, double(table.stored_bytes()) / 1e6);
+}
+
+std::filesystem::path vdm_cache_file(const Scene& scene, const BakeSettings& s) {
+    VdmLayout layout = s.vdm_bake.layout;
+    layout.depth_scale = scene.description.depth_scale;
+    return vdm_cache_path(scene.material.hash, layout, s.vdm_compress);
 }
 
 // The table is baked for the material at the scene's depth scale (the ray geometry depends on
@@ -23,7 +50,7 @@ std::string material_and_depth(const Scene& scene) {
 }
 
 constexpr BakerInfo kBakers[] = {
-    {DataKind::vdm, vdm_source, material_and_depth},
+    {DataKind::vdm, vdm_source, material_and_depth, vdm_bake_to_file, vdm_cache_file},
 };
 static_assert(std::size(kBakers) == kDataKindCount, "one baker per DataKind");
 

@@ -34,6 +34,12 @@ struct BakerInfo {
                                                       const BakeSettings& settings);
     // What of the scene the data depends on (with the settings): equal keys, the same data.
     std::string (*scene_key)(const Scene& scene);
+    // `parallax bake <kind>`: bakes the scene's table into `file` (written atomically) with a
+    // progress line on settings.log; returns a one-line summary of what was baked.
+    std::string (*bake_to_file)(const Scene& scene, const BakeSettings& settings,
+                                const std::filesystem::path& file);
+    // The cache file that for_scene reads for this scene and these settings.
+    std::filesystem::path (*cache_file)(const Scene& scene, const BakeSettings& settings);
 };
 
 std::span<const BakerInfo> all_bakers();

@@ -313,11 +313,13 @@ std::string views_section(const SweepSpec& spec, const std::vector<SweepRow>& ro
     return h.str();
 }
 
-// The lecture notes' figure (Wang et al. 2003, figure 1): bump mapping, VDM, VDM with its own
-// self-shadowing, and the truth with shadow rays, side by side for every material and mesh at
-// the elevation nearest 30°. Empty when the sweep has no vdm.
-std::string vdm_figure_section(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
-    const auto find = [&](const SweepRow& view, const char* technique, const char* parameter) {
+// The lecture notes' figure (Wang et al. 2003, figure 1), for every technique with its own
+// shadow method in shared code (vdm: its table test): bump mapping, the technique, the technique
+// with its self-shadowing, and the truth with shadow rays, side by side for every material and
+// mesh at the elevation nearest 30°. Empty when the sweep has none of them.
+std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+    const auto find = [&](const SweepRow& view, const std::string& technique,
+                          const char* parameter) {
         const auto it = std::find_if(rows.begin(), rows.end(), [&](const SweepRow& r) {
             return view_name(r) == view_name(view) && r.technique == technique &&
                    r.parameter == parameter;
@@ -328,44 +330,66 @@ std::string vdm_figure_section(const SweepSpec& spec, const std::vector<SweepRow
     for (const float e : spec.elevations) {
         elevation = std::fabs(e - 30.0f) < std::fabs(elevation - 30.0f) ? e : elevation;
     }
-    std::ostringstream h;
-    const std::string size = fmt::format("width=\"{}\" height=\"{}\"", spec.width, spec.height);
-    for (const SweepRow& r : rows) {
-        if (r.technique != "vdm" || !r.parameter.empty() || r.elevation != elevation) {
+    std::string sections;
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (t.shadow == nullptr) {
             continue;
         }
-        const SweepRow* shadowed = find(r, "vdm", "shadows");
-        const SweepRow* bump = find(r, "bump", "");
-        h << "<section class=\"view\"><h3>" << html_escape(view_name(r)) << "</h3>\n"
-          << "<div class=\"anims\">\n";
-        const auto tile = [&](const std::string& image, const std::string& caption) {
-            h << fmt::format(
-                "<figure><img src=\"images/{}\" {} loading=\"lazy\" alt=\"{}\">"
-                "<figcaption>{}</figcaption></figure>\n",
-                html_escape(image), size, html_escape(caption), caption);
-        };
-        if (bump) {
-            tile(bump->image, "bump mapping");
+        std::ostringstream h;
+        const std::string size = fmt::format("width=\"{}\" height=\"{}\"", spec.width, spec.height);
+        for (const SweepRow& r : rows) {
+            if (r.technique != t.name || !r.parameter.empty() || r.elevation != elevation) {
+                continue;
+            }
+            const SweepRow* shadowed = find(r, t.name, "shadows");
+            const SweepRow* bump = find(r, "bump", "");
+            h << "<section class=\"view\"><h3>" << html_escape(view_name(r)) << "</h3>\n"
+              << "<div class=\"anims\">\n";
+            const auto tile = [&](const std::string& image, const std::string& caption) {
+                h << fmt::format(
+                    "<figure><img src=\"images/{}\" {} loading=\"lazy\" alt=\"{}\">"
+                    "<figcaption>{}</figcaption></figure>\n",
+                    html_escape(image), size, html_escape(caption), caption);
+            };
+            if (bump) {
+                tile(bump->image, "bump mapping");
+            }
+            tile(r.image, fmt::format("{} &mdash; coverage mismatch {:.2f} %", t.name,
+                                      100.0 * r.metrics.coverage_mismatch));
+            if (shadowed) {
+                tile(shadowed->image,
+                     fmt::format("{} with self-shadowing &mdash; shadow mismatch {:.2f} %", t.name,
+                                 100.0 * shadowed->metrics.shadow_mismatch));
+                tile(shadowed->truth_image, "truth with shadow rays");
+            } else {
+                tile(r.truth_image, "truth");
+            }
+            h << "</div></section>\n";
         }
-        tile(r.image, fmt::format("standard VDM &mdash; coverage mismatch {:.2f} %",
-                                  100.0 * r.metrics.coverage_mismatch));
-        if (shadowed) {
-            tile(shadowed->image,
-                 fmt::format("VDM with self-shadowing &mdash; shadow mismatch {:.2f} %",
-                             100.0 * shadowed->metrics.shadow_mismatch));
-            tile(shadowed->truth_image, "truth with shadow rays");
-        } else {
-            tile(r.truth_image, "truth");
+        if (h.tellp() == 0) {
+            continue;
         }
-        h << "</div></section>\n";
+        sections += fmt::format(
+            "<h2 id=\"own-shadows-{0}\">Bump mapping, {0}, {0} with self-shadowing</h2>\n"
+            "<p>As in the notes' figure (Wang et al. 2003, figure 1): the silhouette and the "
+            "self-shadows come from {0}'s own data ({1}: {2}) alone.</p>\n",
+            t.name, t.paper, t.data);
+        sections += h.str();
     }
-    if (h.tellp() == 0) {
-        return "";
+    return sections;
+}
+
+// The navigation links to own_shadows_section's figures.
+std::string own_shadows_links(const std::vector<SweepRow>& rows) {
+    std::string links;
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (t.shadow != nullptr && std::any_of(rows.begin(), rows.end(), [&](const SweepRow& r) {
+                return r.technique == t.name;
+            })) {
+            links += fmt::format("<a href=\"#own-shadows-{0}\">{0} figure</a>", t.name);
+        }
     }
-    return "<h2 id=\"vdm\">Bump mapping, VDM, VDM with self-shadowing</h2>\n<p>As in the "
-           "notes' figure (Wang et al. 2003, figure 1): the silhouette and the self-shadows "
-           "come from the VDM table alone.</p>\n" +
-           h.str();
+    return links;
 }
 
 constexpr const char* kStyle = R"(
@@ -588,10 +612,7 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
       << "<a href=\"../animations.csv\">animations.csv</a> (shimmer per animation). "
       << "What the numbers mean: docs/metrics.md; how to read this page: docs/compare.md.</p>\n"
       << "<nav><a href=\"#summary\">summary</a><a href=\"#frontier\">cost and quality</a>"
-      << (std::any_of(result.rows.begin(), result.rows.end(),
-                      [](const SweepRow& r) { return r.technique == "vdm"; })
-              ? "<a href=\"#vdm\">VDM figure</a>"
-              : "")
+      << own_shadows_links(result.rows)
       << "<a href=\"#animations\">animations</a><a href=\"#views\">every view</a></nav>\n"
       << "<h2 id=\"summary\">Summary, best first</h2>\n<p>Each number is the mean over the "
       << "views of the per-frame value (uv error over the pixels both frames cover). "
@@ -607,7 +628,7 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
       << "<p>Mean uv error against mean technique fetches per pixel. Filled markers, joined by "
       << "the line, are the Pareto frontier: no other variant is both cheaper and more "
       << "accurate. A hollow marker is beaten on both counts by some variant on the line.</p>\n"
-      << frontier_svg(summary) << vdm_figure_section(spec, result.rows)
+      << frontier_svg(summary) << own_shadows_section(spec, result.rows)
       << "<h2 id=\"animations\">Orbit animations</h2>\n"
       << animations_section(spec, result) << "<h2 id=\"views\">Every view</h2>\n"
       << "<p>Per view: the truth (outlined), then each technique's frame beside its uv-error "
