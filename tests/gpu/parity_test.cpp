@@ -85,7 +85,11 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
         for (const TechniqueInfo& t : shader_techniques()) {
             runs.emplace_back(t.id, false);
         }
-        runs.emplace_back(Technique::vdm, true);  // VDM's own shadow test as well
+        for (const TechniqueInfo& t : shader_techniques()) {
+            if (t.shadow != nullptr) {
+                runs.emplace_back(t.id, true);  // its own shadow method as well (vdm's table test)
+            }
+        }
         for (const auto& [technique, shadows] : runs) {
             scene.description.technique = technique;
             scene.description.shadows = shadows;
