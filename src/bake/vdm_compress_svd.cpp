@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include <tbb/blocked_range.h>
-#include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 namespace parallax::vdm_svd {
 namespace {
@@ -30,20 +30,25 @@ Eigen::MatrixXf times(const RowBlocks& a, const Eigen::MatrixXf& x, Buffers& buf
     return y;
 }
 
-// Aᵀ X (n x l) as the sum over row blocks of A_bᵀ X_b, one accumulator per thread.
+// Aᵀ X (n x l) as the sum over row blocks of A_bᵀ X_b. Deterministic reduction: the blocks are
+// split and their sums joined in the same tree whatever the thread count and scheduling, so a
+// bake's bytes (and its cache file) do not change run to run; per-thread accumulators summed the
+// blocks in whichever order the threads took them, which moved the factors by float rounding
+// (and, once quantized, a code by a step) at 1024 texels and more.
 Eigen::MatrixXf transpose_times(const RowBlocks& a, const Eigen::MatrixXf& x, Buffers& buffers) {
-    tbb::combinable<Eigen::MatrixXf> partial(
-        [&] { return Eigen::MatrixXf::Zero(a.cols, x.cols()).eval(); });
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, a.rows, kRowBlock),
-                      [&](const tbb::blocked_range<Eigen::Index>& rows) {
-                          const Eigen::Index count = rows.end() - rows.begin();
-                          partial.local().noalias() +=
-                              a.block(rows.begin(), count, buffers.local()).transpose() *
-                              x.middleRows(rows.begin(), count);
-                      });
-    Eigen::MatrixXf sum = Eigen::MatrixXf::Zero(a.cols, x.cols());
-    partial.combine_each([&](const Eigen::MatrixXf& p) { sum += p; });
-    return sum;
+    return tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<Eigen::Index>(0, a.rows, kRowBlock),
+        Eigen::MatrixXf::Zero(a.cols, x.cols()).eval(),
+        [&](const tbb::blocked_range<Eigen::Index>& rows, Eigen::MatrixXf sum) {
+            const Eigen::Index count = rows.end() - rows.begin();
+            sum.noalias() += a.block(rows.begin(), count, buffers.local()).transpose() *
+                             x.middleRows(rows.begin(), count);
+            return sum;
+        },
+        [](Eigen::MatrixXf left, const Eigen::MatrixXf& right) {
+            left += right;
+            return left;
+        });
 }
 
 // An orthonormal basis of the columns of y (thin Q of its Householder QR). Re-orthonormalizing

@@ -2,11 +2,13 @@
 // known: exactly low-rank tables come back within the quantizer's bound, error does not grow with
 // rank, the randomized SVD is near the optimal truncation, the no-hit fill follows its rule, the
 // max-polar map keeps the silhouette decisions, and measure_compression reports closed forms.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 #include <Eigen/Dense>
 
 #include "bake/vdm_compress.hpp"
@@ -367,6 +369,41 @@ TEST(VdmCompress, IsDeterministic) {
     EXPECT_EQ(a.functions, b.functions);
     EXPECT_EQ(a.silhouette_weights, b.silhouette_weights);
     EXPECT_EQ(a.function_coding.scale, b.function_coding.scale);
+}
+
+// The products' reduction over row blocks (256 texels each) must not depend on how threads
+// share the blocks: 64² texels are 16 blocks, compressed on one thread and on all of them (and
+// twice on all). Bit-equal, no tolerance: a bake's bytes are its cache file's and its golden
+// image's, so run-to-run rounding would be a different table.
+TEST(VdmCompress, IsDeterministicAcrossThreadCounts) {
+    VdmRawTable table;
+    table.layout = small_layout();
+    table.layout.size = 64;
+    const VdmLayout& l = table.layout;
+    const Eigen::MatrixXf noise = vdm_svd::gaussian_matrix(l.texel_count(), l.column_count(), 11);
+    table.depth_fraction.resize(std::size_t(noise.size()));
+    for (int texel = 0; texel < l.texel_count(); ++texel) {
+        for (int column = 0; column < l.column_count(); ++column) {
+            table.depth_fraction[std::size_t(texel) * l.column_count() + column] =
+                std::clamp(0.5f + 0.1f * noise(texel, column), 0.05f, 0.95f);
+        }
+    }
+    table.max_polar.assign(std::size_t(l.texel_count()) * l.silhouette_column_count(), kHalfPi);
+    const auto compress_on = [&](int threads) {
+        VdmCompressed c;
+        tbb::task_arena(threads).execute([&] { c = compress_vdm(table, {16, 4}); });
+        return c;
+    };
+    const VdmCompressed one = compress_on(1);
+    for (int run = 0; run < 2; ++run) {
+        const VdmCompressed all = compress_on(tbb::this_task_arena::max_concurrency());
+        EXPECT_EQ(all.weights, one.weights);
+        EXPECT_EQ(all.functions, one.functions);
+        EXPECT_EQ(all.silhouette_weights, one.silhouette_weights);
+        EXPECT_EQ(all.silhouette_functions, one.silhouette_functions);
+        EXPECT_EQ(all.weight_coding.scale, one.weight_coding.scale);
+        EXPECT_EQ(all.function_coding.scale, one.function_coding.scale);
+    }
 }
 
 void expect_error(const VdmRawTable& table, VdmCompressOptions options, const std::string& part) {
