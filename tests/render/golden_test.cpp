@@ -1,11 +1,16 @@
 // Golden images: the default scene (SceneDescription's defaults at 256x144) per technique,
 // compared with tests/golden/<technique>.png. Set PARALLAX_UPDATE_GOLDEN=1 to rewrite them
-// after an intended change (and look at them before committing).
+// after an intended change (and look at them before committing). A technique that reads baked
+// data renders with a small bake made here (attach_small_baked_data), so its golden pins that
+// bake as well as the renderer.
 //
-// Tolerance: the same code on the same kind of machine renders bit-identical 8-bit images;
-// what may differ elsewhere is libm's last bit in pow/exp2/log2, which moves a colour by at
-// most one 8-bit step and, rarely, a pixel on a steep POM step by more. So: PSNR >= 50 dB and
-// at most 0.2 % of pixels off by more than 2/255.
+// Tolerance: the same code on the same kind of machine renders bit-identical 8-bit images, the
+// small bakes included (vdm's 16² table measured bit-identical across bakes, processes and
+// thread counts; tests/bake/vdm_compress_test.cpp keeps the compression so). What may differ
+// elsewhere is libm's last bit in pow/exp2/log2, which moves a colour by at most one 8-bit step
+// and, rarely, a pixel on a steep POM step by more; and a bake's hit distances, which Embree's
+// kernels for another instruction set may round differently, moving a quantized factor by a
+// step. So: PSNR >= 50 dB and at most 0.2 % of pixels off by more than 2/255.
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +21,7 @@
 #include "core/image_io.hpp"
 #include "core/scene.hpp"
 #include "cpu/cpu_renderer.hpp"
+#include "support/small_baked_data.hpp"
 
 namespace parallax {
 namespace {
@@ -32,7 +38,8 @@ TEST_P(Golden, DefaultSceneMatches) {
     d.technique = GetParam();
     d.width = 256;
     d.height = 144;
-    const Scene scene = build_scene(d);
+    Scene scene = build_scene(d);
+    testing::attach_small_baked_data(scene);
     const ImageF rendered = color_for_display(render_cpu(scene));
     const std::filesystem::path path = golden_path(d.technique);
     if (std::getenv("PARALLAX_UPDATE_GOLDEN") != nullptr) {
@@ -63,9 +70,7 @@ TEST_P(Golden, DefaultSceneMatches) {
 
 std::vector<Technique> every_technique() {
     std::vector<Technique> all;
-    // vdm's golden would pin a bake as well as the renderer; its own tests compare it with
-    // truth instead (tests/render/vdm_render_test.cpp).
-    for (const TechniqueInfo& t : material_only_techniques())
+    for (const TechniqueInfo& t : shader_techniques())
         all.push_back(t.id);
     return all;
 }
