@@ -3,6 +3,10 @@
 
 // Layer counts of the linear searches (steep, pom): requests are clamped to [1, MAX_LAYERS].
 const int MAX_LAYERS = 256;
+// Refinement steps of relief's binary search and secant's iterations on the linear search's
+// last segment: requests are clamped to [0, MAX_REFINEMENT_STEPS]. Relief's bracket shrinks by
+// 2^-N: 16 steps leave 1.5e-5 of a layer, finer than the float rounding of the march's uv.
+const int MAX_REFINEMENT_STEPS = 16;
 // Tangent-plane iterations of parallax-slope: requests are clamped to [1, MAX_SLOPE_ITERATIONS].
 const int MAX_SLOPE_ITERATIONS = 32;
 // The smallest cosine between the view vector and the normal that techniques divide by: at

@@ -19,8 +19,9 @@ struct TechniqueParams {
     float lod;              // shading's mip level: the base pixel's footprint (footprint_lod)
     float height_lod;       // mip level of every height fetch of the technique, set per pixel
     int height_lod_policy;  // HEIGHT_LOD_*: how the renderers choose height_lod
-    int min_layers;     // steep, pom: layers when looking straight down
-    int max_layers;     // steep, pom: layers at grazing angles
+    int min_layers;     // steep, pom, relief, secant: layers when looking straight down
+    int max_layers;     // steep, pom, relief, secant: layers at grazing angles
+    int refinement_steps;  // relief: binary-search steps; secant: secant iterations
     int iterations;     // parallax-slope: tangent-plane iterations
     int technique;      // the registry's Technique: the CPU's trace_technique dispatches on it
                         // (the GPU compiles one program per technique and never reads it)

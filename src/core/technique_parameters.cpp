@@ -43,7 +43,7 @@ const std::vector<TechniqueParameter>& table() {
          .max = double(shader::MAX_LAYERS),
          .at_least = nullptr,
          .expected = "an integer",
-         .readers = {Technique::steep, Technique::pom},
+         .readers = {Technique::steep, Technique::pom, Technique::relief, Technique::secant},
          .help = "layers looking straight down",
          .axis = "layers",
          .slider = {float(shader::MAX_LAYERS), true, "%d"}},
@@ -54,7 +54,7 @@ const std::vector<TechniqueParameter>& table() {
          .max = double(shader::MAX_LAYERS),
          .at_least = "min_layers",
          .expected = "an integer (>= min layers)",
-         .readers = {Technique::steep, Technique::pom},
+         .readers = {Technique::steep, Technique::pom, Technique::relief, Technique::secant},
          .help = "layers at grazing angles",
          .axis = "layers",
          .slider = {float(shader::MAX_LAYERS), true, "%d"}},
@@ -69,6 +69,17 @@ const std::vector<TechniqueParameter>& table() {
          .help = "tangent-plane iterations",
          .axis = "iterations",
          .slider = {float(shader::MAX_SLOPE_ITERATIONS), false, "%d"}},
+        {.key = "refinement_steps",
+         .flag = "--refinement-steps",
+         .field = PARAMETER_FIELD(refinement_steps, refinement_steps),
+         .min = 0.0,
+         .max = double(shader::MAX_REFINEMENT_STEPS),
+         .at_least = nullptr,
+         .expected = "an integer",
+         .readers = {Technique::relief, Technique::secant},
+         .help = "refinement steps on the last segment (binary search, secant iterations)",
+         .axis = "refinements",
+         .slider = {float(shader::MAX_REFINEMENT_STEPS), false, "%d"}},
     };
     return rows;
 }
@@ -85,6 +96,14 @@ const std::vector<ParameterAxis>& axes() {
          .values = "tangent-plane iterations",
          .full_sweep = {1, 2, 4, 8},
          .quick_sweep = {1, 4}},
+        // Relief's bracket shrinks by 2^-N: 2, 5 and 8 steps leave 1/4, 1/32 and 1/256 of a
+        // layer. 5 is the default (Bevy's) and the quick sweep's one value; the full sweep
+        // brackets it with 2 and 8 only, since each value runs once per layer count (4 more
+        // variants per technique each).
+        {.name = "refinements",
+         .values = "refinement steps",
+         .full_sweep = {2, 8},
+         .quick_sweep = {5}},
     };
     return rows;
 }

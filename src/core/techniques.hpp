@@ -32,6 +32,8 @@ enum class Technique {
     parallax_slope,
     steep,
     pom,
+    relief,
+    secant,
     vdm,
     truth
 };

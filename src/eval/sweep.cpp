@@ -422,7 +422,7 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
         }
     };
     for (const Technique t : spec.techniques) {
-        // Every combination of the values of the axes it reads (one axis each, today).
+        // Every combination of the values of the axes it reads (relief and secant read two).
         std::vector<std::vector<AxisValue>> combinations = {{}};
         for (const ParameterAxis& axis : parameter_axes()) {
             if (!reads(axis, t)) {
