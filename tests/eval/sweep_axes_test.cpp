@@ -10,7 +10,8 @@
 namespace parallax {
 namespace {
 
-// docs/compare.md: the quick sweep has 12 variants.
+// docs/compare.md: the quick sweep has 16 variants; a technique that reads two axes gets one
+// variant per combination of their values.
 TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
     std::vector<std::string> names;
     for (const SweepVariant& v : sweep_variants(quick_sweep())) {
@@ -26,6 +27,10 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "steep layers=32",
                                                "pom layers=8",
                                                "pom layers=32",
+                                               "relief layers=8 refinements=5",
+                                               "relief layers=32 refinements=5",
+                                               "secant layers=8 refinements=5",
+                                               "secant layers=32 refinements=5",
                                                "vdm",
                                                "vdm shadows"};
     EXPECT_EQ(names, expected);
@@ -51,9 +56,11 @@ TEST(SweepAxes, ErrorsNameTheFlag) {
     s.axis_values["layers"] = {};
     try {
         validate(s);
-        ADD_FAILURE() << "an empty --layers with steep and pom in the sweep";
+        ADD_FAILURE() << "an empty --layers with steep, pom, relief and secant in the sweep";
     } catch (const Error& e) {
-        EXPECT_STREQ(e.what(), "--layers: the sweep needs at least one value for steep and pom");
+        EXPECT_STREQ(
+            e.what(),
+            "--layers: the sweep needs at least one value for steep, pom, relief and secant");
     }
     s = quick_sweep();
     s.axis_values["iterations"] = {0};

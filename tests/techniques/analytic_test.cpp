@@ -74,7 +74,9 @@ std::vector<View> test_views() {
     return views;
 }
 
-TechniqueParams params(float depth_scale, int min_layers, int max_layers, int iterations) {
+// refinement_steps (relief, secant) defaults to the scene's default, 5.
+TechniqueParams params(float depth_scale, int min_layers, int max_layers, int iterations,
+                       int refinement_steps = 5) {
     TechniqueParams p;
     p.depth_scale = depth_scale;
     p.lod = 0.0f;
@@ -82,6 +84,7 @@ TechniqueParams params(float depth_scale, int min_layers, int max_layers, int it
     p.min_layers = min_layers;
     p.max_layers = max_layers;
     p.iterations = iterations;
+    p.refinement_steps = refinement_steps;
     return p;
 }
 
@@ -143,8 +146,9 @@ int expected_layers(int lo, int hi, double z) {
     return int(std::floor(hi + (lo - hi) * z + 0.5));
 }
 
-const Technique kMoving[] = {Technique::parallax, Technique::parallax_limited,
-                             Technique::parallax_slope, Technique::steep, Technique::pom};
+const Technique kMoving[] = {
+    Technique::parallax, Technique::parallax_limited, Technique::parallax_slope, Technique::steep,
+    Technique::pom,      Technique::relief,           Technique::secant};
 
 // ---------------------------------------------------------------------------------------------
 // Constant height D = c: the exact offset is F (1 - c).
@@ -323,7 +327,7 @@ TEST(Analytic, RampParallaxUsesTheHeightUnderThePixel) {
     }
 }
 
-// Max and RMS error (texels) of steep or pom at a fixed layer count n over a set of rays.
+// Max and RMS error (texels) of a layered technique at a fixed layer count n over a set of rays.
 struct Ray {
     View view;
     vec2 uv0;
@@ -335,10 +339,11 @@ struct ErrorStats {
 };
 
 ErrorStats march_errors(const Texture2D& t, Technique tech, int n, float s,
-                        const std::vector<Ray>& rays) {
+                        const std::vector<Ray>& rays, int refinement_steps = 5) {
     ErrorStats stats;
     for (const Ray& ray : rays) {
-        const TraceResult r = trace(tech, sampler2D{&t}, ray.uv0, ray.view.v, params(s, n, n, 1));
+        const TraceResult r =
+            trace(tech, sampler2D{&t}, ray.uv0, ray.view.v, params(s, n, n, 1, refinement_steps));
         const double e = texels_between(r.uv, ray.hit);
         stats.max = std::max(stats.max, e);
         stats.rms += e * e;
@@ -487,7 +492,7 @@ TEST(Analytic, ReturnedPointsLieOnTheRayAndPomMatchesTheField) {
                     EXPECT_LT(texels_between(r.uv, on_ray), 2e-3)
                         << f.name << " " << technique_info(tech).name;
                 }
-                if (tech == Technique::pom) {
+                if (tech == Technique::pom || tech == Technique::secant) {
                     const double e = std::abs(double(r.height) - field(f.texture, r.uv));
                     worst = std::max(worst, e);
                     EXPECT_LT(e, f.pom_tolerance) << f.name << " elevation " << view.elevation;
@@ -498,7 +503,148 @@ TEST(Analytic, ReturnedPointsLieOnTheRayAndPomMatchesTheField) {
                 }
             }
         }
-        std::printf("%s: worst |pom height - D(pom uv)| = %.2e\n", f.name, worst);
+        std::printf("%s: worst |height - D(uv)| of pom and secant = %.2e\n", f.name, worst);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Relief and secant: steep's bracket, then N refinement steps on it.
+
+// Relief's binary search keeps the half of the bracket that still straddles the surface, so
+// after N steps the answer (the bracket's end below the surface) overshoots the hit by at most
+// 2^-N of a layer; on D = c the ray's height over the field is linear, so secant's first
+// intersection is already exact. c = 0.37: the crossing lies x* = (1 - c) n - (k - 1) of the
+// way along the last step, k = ceil((1 - c) n), at least 0.03 from either end (as in
+// ConstantHeightSteepStopsAtTheFirstLayerBelow), and for N <= 8 x* 2^N is at least 0.02 from an
+// integer, so relief's answer is exactly ceil(x* 2^N) / 2^N of the step, which float rounding
+// of the comparisons (~1e-7 of the ray) cannot change.
+TEST(Analytic, ConstantHeightReliefHalvesTheBracketAndSecantIsExact) {
+    constexpr double kC = 0.37;
+    const Texture2D t = height_texture([](double, double) { return kC; }, Wrap::repeat);
+    const vec2 uv0(0.43f, 0.61f);
+    const float s = 0.05f;
+    for (const View& view : test_views()) {
+        const dvec2 f = full_offset(view.v, s);
+        const dvec2 exact = dvec2(uv0) + (1.0 - kC) * f;
+        for (int n : {4, 8, 13, 32}) {
+            const double k = std::ceil((1.0 - kC) * n);
+            const double x = (1.0 - kC) * n - (k - 1);
+            for (int steps : {0, 1, 2, 3, 5, 8, 16}) {
+                const TechniqueParams p = params(s, n, n, 1, steps);
+                const TraceResult relief = trace(Technique::relief, sampler2D{&t}, uv0, view.v, p);
+                const double error = texels_between(relief.uv, exact);
+                // 2e-3 texel: uv accumulated over k <= 21 steps plus the refinement's rounding.
+                EXPECT_LE(error, texels(f) / n * std::ldexp(1.0, -steps) + 2e-3)
+                    << "elevation " << view.elevation << " n " << n << " steps " << steps;
+                // Never before the hit: the answer is the bracket's end below the surface.
+                EXPECT_GE(1.0 - double(relief.height), 1.0 - kC - 1e-5) << n << " " << steps;
+                if (steps <= 8) {
+                    const double scaled = x * std::ldexp(1.0, steps);
+                    ASSERT_GT(std::abs(scaled - std::round(scaled)), 0.02) << n << " " << steps;
+                    const double landed = (k - 1 + std::ceil(scaled) / std::ldexp(1.0, steps)) / n;
+                    EXPECT_LT(texels_between(relief.uv, dvec2(uv0) + landed * f), 2e-3)
+                        << "elevation " << view.elevation << " n " << n << " steps " << steps;
+                }
+                EXPECT_EQ(relief.fetches, int(k) + 1 + steps) << n << " " << steps;
+
+                const TraceResult secant = trace(Technique::secant, sampler2D{&t}, uv0, view.v, p);
+                EXPECT_LT(texels_between(secant.uv, exact), 2e-3)
+                    << "elevation " << view.elevation << " n " << n << " steps " << steps;
+                EXPECT_NEAR(secant.height, kC, 1e-5) << n << " " << steps;
+                EXPECT_EQ(secant.fetches, int(k) + 1 + steps) << n << " " << steps;
+            }
+        }
+    }
+}
+
+// On the planar ramp: relief with N = 0 is steep, bit for bit (the same march, and t = 0 adds
+// nothing), and every step halves its worst error until float rounding (1e-3 texel) is left;
+// secant with N = 0 is pom, and like pom it is exact at any N (the ray's height over a plane is
+// linear along the ray, so every secant intersection is the hit).
+TEST(Analytic, RampReliefHalvesItsErrorAndSecantIsExact) {
+    const Texture2D t = height_texture(ramp, Wrap::clamp_to_edge);
+    const float s = kRampDepth;
+    std::vector<Ray> rays;
+    for (const RampCase& c : ramp_cases(s)) {
+        expect_inside(c, s);
+        rays.push_back({c.view, c.uv0, c.hit});
+    }
+    std::printf(
+        "ramp, s = %.2f (texel error over %zu rays)\n"
+        "layers  steps  relief max  secant max\n",
+        s, rays.size());
+    for (int n : {8, 32}) {
+        for (int steps : {0, 1, 2, 4, 8}) {
+            double relief_max = 0, secant_max = 0;
+            for (const Ray& ray : rays) {
+                const TechniqueParams p = params(s, n, n, 1, steps);
+                const TraceResult relief =
+                    trace(Technique::relief, sampler2D{&t}, ray.uv0, ray.view.v, p);
+                const TraceResult secant =
+                    trace(Technique::secant, sampler2D{&t}, ray.uv0, ray.view.v, p);
+                const double relief_error = texels_between(relief.uv, ray.hit);
+                relief_max = std::max(relief_max, relief_error);
+                secant_max = std::max(secant_max, texels_between(secant.uv, ray.hit));
+                // The overshoot is at most 2^-N of a layer, F / n, plus float rounding.
+                EXPECT_LE(relief_error,
+                          texels(full_offset(ray.view.v, s)) / n * std::ldexp(1.0, -steps) + 1e-3)
+                    << "elevation " << ray.view.elevation << " n " << n << " steps " << steps;
+                if (steps == 0) {
+                    const TraceResult steep =
+                        trace(Technique::steep, sampler2D{&t}, ray.uv0, ray.view.v, p);
+                    const TraceResult pom =
+                        trace(Technique::pom, sampler2D{&t}, ray.uv0, ray.view.v, p);
+                    EXPECT_EQ(relief.uv.x, steep.uv.x);
+                    EXPECT_EQ(relief.uv.y, steep.uv.y);
+                    EXPECT_EQ(relief.fetches, steep.fetches);
+                    // The same quotient computed with the signs of both operands flipped: only
+                    // a contracted multiply-add could make it differ, by an ulp (1e-5 texel).
+                    EXPECT_LT(texels_between(secant.uv, dvec2(pom.uv)), 1e-4);
+                    EXPECT_EQ(secant.fetches, pom.fetches);
+                }
+            }
+            std::printf("%6d  %5d  %10.2e  %10.2e\n", n, steps, relief_max, secant_max);
+            // As pom: float rounding of uv over up to 32 steps and of the secant's quotient.
+            EXPECT_LT(secant_max, 1e-2) << n << " " << steps;
+        }
+    }
+}
+
+// On the smooth field: relief's worst error falls by about half per step until the bilinear
+// field's own kinks and rounding remain; secant converges faster than linearly (the regula
+// falsi on a smooth f), so 3 iterations at 32 layers beat pom at 128.
+TEST(Analytic, SineBumpReliefAndSecantConverge) {
+    const Texture2D t = height_texture(sine_bump, Wrap::repeat);
+    const float s = 0.05f;
+    std::vector<Ray> rays;
+    for (const View& view : test_views()) {
+        for (vec2 uv0 :
+             {vec2(0.5f, 0.5f), vec2(0.31f, 0.72f), vec2(0.62f, 0.41f), vec2(0.12f, 0.2f)}) {
+            rays.push_back({view, uv0, exact_hit(t, uv0, view.v, s)});
+        }
+    }
+    constexpr int kLayers = 32;
+    const ErrorStats pom32 = march_errors(t, Technique::pom, kLayers, s, rays);
+    const ErrorStats pom128 = march_errors(t, Technique::pom, 128, s, rays);
+    std::printf(
+        "sine bump, s = %.2f, %d layers (texel error over %zu rays; pom 32: max %.4f rms "
+        "%.4f; pom 128: max %.4f rms %.4f)\n"
+        "steps  relief max  relief rms  secant max  secant rms\n",
+        s, kLayers, rays.size(), pom32.max, pom32.rms, pom128.max, pom128.rms);
+    ErrorStats previous_relief{1e30, 1e30};
+    for (int steps : {0, 1, 2, 3, 4, 5, 8}) {
+        const ErrorStats relief = march_errors(t, Technique::relief, kLayers, s, rays, steps);
+        const ErrorStats secant = march_errors(t, Technique::secant, kLayers, s, rays, steps);
+        std::printf("%5d  %10.4f  %10.4f  %10.4f  %10.4f\n", steps, relief.max, relief.rms,
+                    secant.max, secant.rms);
+        if (steps <= 5) {
+            EXPECT_LT(relief.max, 0.6 * previous_relief.max) << steps;
+        }
+        if (steps == 3) {
+            EXPECT_LT(secant.max, pom128.max);
+            EXPECT_LT(secant.rms, pom128.rms);
+        }
+        previous_relief = relief;
     }
 }
 

@@ -100,7 +100,8 @@ double shell_reach(vec3 view, float s) {
 
 // The most fetches a technique may spend for these parameters, from limits.glsl: steep and pom
 // march at most hi <= MAX_LAYERS layers (hi is the clamped max_layers request) plus the first
-// sample; parallax-slope spends 1 + 5 per iteration, iterations clamped to [1,
+// sample; relief and secant add one fetch per refinement step, clamped to [0,
+// MAX_REFINEMENT_STEPS]; parallax-slope spends 1 + 5 per iteration, iterations clamped to [1,
 // MAX_SLOPE_ITERATIONS].
 int fetch_bound(Technique t, const TechniqueParams& p) {
     switch (t) {
@@ -116,6 +117,12 @@ int fetch_bound(Technique t, const TechniqueParams& p) {
         case Technique::pom: {
             const int lo = std::clamp(p.min_layers, 1, MAX_LAYERS);
             return 1 + std::clamp(p.max_layers, lo, MAX_LAYERS);
+        }
+        case Technique::relief:
+        case Technique::secant: {
+            const int lo = std::clamp(p.min_layers, 1, MAX_LAYERS);
+            return 1 + std::clamp(p.max_layers, lo, MAX_LAYERS) +
+                   std::clamp(p.refinement_steps, 0, MAX_REFINEMENT_STEPS);
         }
         case Technique::vdm:    // reads a table: tests/techniques/vdm_test.cpp
         case Technique::truth:  // not shared code
@@ -147,8 +154,9 @@ std::string describe(Technique t, const std::string& field, vec3 v, const Techni
     std::ostringstream s;
     s << technique_info(t).name << " on " << field << ": v (" << v.x << "," << v.y << "," << v.z
       << ") s " << p.depth_scale << " lod " << p.height_lod << " layers " << p.min_layers << ".."
-      << p.max_layers << " iterations " << p.iterations << " -> uv (" << r.uv.x << "," << r.uv.y
-      << ") height " << r.height << " fetches " << r.fetches;
+      << p.max_layers << " iterations " << p.iterations << " refinements " << p.refinement_steps
+      << " -> uv (" << r.uv.x << "," << r.uv.y << ") height " << r.height << " fetches "
+      << r.fetches;
     return s.str();
 }
 
@@ -158,9 +166,11 @@ bool finite(vec3 c) {
 
 // Every request combination a technique reads: depth scales 0 to 10 and lods from -5 to NaN for
 // all; layer requests (0, 1, 256, 100000, negative, min > max) for steep and pom; iteration
-// requests (0, -5, 1, 1000) for parallax-slope.
+// requests (0, -5, 1, 1000) for parallax-slope; refinement requests (0, -5, 1, 16, 1000) for
+// relief and secant, which also march in layers.
 std::vector<TechniqueParams> requests(Technique t) {
-    const bool layered = t == Technique::steep || t == Technique::pom;
+    const bool refined = t == Technique::relief || t == Technique::secant;
+    const bool layered = t == Technique::steep || t == Technique::pom || refined;
     const bool iterated = t == Technique::parallax_slope;
     std::vector<Layers> layers{{8, 32}};
     if (layered) {
@@ -171,19 +181,26 @@ std::vector<TechniqueParams> requests(Technique t) {
     if (iterated) {
         iterations = {0, -5, 1, 1000};
     }
+    std::vector<int> refinements{5};
+    if (refined) {
+        refinements = {0, -5, 1, 16, 1000};
+    }
     std::vector<TechniqueParams> all;
     for (float s : {0.0f, 1e-6f, 0.05f, 1.0f, 10.0f}) {
         for (float lod : {-5.0f, 0.0f, 3.0f, 100.0f, kNaN}) {
             for (const Layers& l : layers) {
                 for (int n : iterations) {
-                    TechniqueParams p;
-                    p.depth_scale = s;
-                    p.lod = lod;
-                    p.height_lod = lod;
-                    p.min_layers = l.min;
-                    p.max_layers = l.max;
-                    p.iterations = n;
-                    all.push_back(p);
+                    for (int r : refinements) {
+                        TechniqueParams p{};
+                        p.depth_scale = s;
+                        p.lod = lod;
+                        p.height_lod = lod;
+                        p.min_layers = l.min;
+                        p.max_layers = l.max;
+                        p.iterations = n;
+                        p.refinement_steps = r;
+                        all.push_back(p);
+                    }
                 }
             }
         }
@@ -243,6 +260,8 @@ TEST(Robustness, EveryTechniqueStaysFiniteBoundedAndInsideTheShell) {
     // The limits are reached, so the bounds above are the real ones, not loose ones.
     EXPECT_EQ(most_fetches[int(Technique::steep)], MAX_LAYERS + 1);
     EXPECT_EQ(most_fetches[int(Technique::pom)], MAX_LAYERS + 1);
+    EXPECT_EQ(most_fetches[int(Technique::relief)], MAX_LAYERS + 1 + MAX_REFINEMENT_STEPS);
+    EXPECT_EQ(most_fetches[int(Technique::secant)], MAX_LAYERS + 1 + MAX_REFINEMENT_STEPS);
     EXPECT_EQ(most_fetches[int(Technique::parallax_slope)], 1 + 5 * MAX_SLOPE_ITERATIONS);
     std::printf("%ld traces\n", calls);
 }
@@ -268,6 +287,7 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                         p.min_layers = 8;
                         p.max_layers = 100000;
                         p.iterations = 1000;
+                        p.refinement_steps = 1000;
                         const TraceResult r =
                             trace(info.id, sampler2D{&field.texture}, vec2(0.3f, 0.7f), v, p);
                         for (vec3 light : {lights[0], lights[1], lights[2], lights[3], -v}) {
