@@ -31,6 +31,11 @@ struct sampler2DArray {
     const Texture2DArray* texture = nullptr;
 };
 
+// GLSL's sampler3D.
+struct sampler3D {
+    const Texture3D* texture = nullptr;
+};
+
 namespace detail {
 
 inline int wrap_coordinate(int i, int size, Wrap wrap) {
@@ -111,6 +116,44 @@ inline vec4 sample_layer(const Texture2DArray& t, int layer, vec2 uv) {
     return mix(mix(at(i, j), at(i + 1, j), ax), mix(at(i, j + 1), at(i + 1, j + 1), ax), ay);
 }
 
+// The same for a 3D texture coordinate.
+inline vec3 finite_or_zero(vec3 p) {
+    return vec3(finite_or_zero(vec2(p)), std::isfinite(p.z) ? p.z : 0.0f);
+}
+
+// The 3D case of GL 4.5 section 8.14.2: eqs. 8.7-8.10 on each axis (u' = u * size - 0.5,
+// i0 = floor(u'), alpha = frac(u'), i1 = i0 + 1, each wrapped by its own axis' mode), and the
+// eight texels weighted by products of (1 - alpha) or alpha per axis.
+inline vec4 sample_volume(const Texture3D& t, vec3 p) {
+    const float x = bounded_coordinate(p.x, t.wrap_s) * float(t.width);
+    const float y = bounded_coordinate(p.y, t.wrap_t) * float(t.height);
+    const float z = bounded_coordinate(p.z, t.wrap_r) * float(t.depth);
+    if (t.filter == Filter::nearest) {
+        return t.texels[t.index(wrap_coordinate(int(std::floor(x)), t.width, t.wrap_s),
+                                wrap_coordinate(int(std::floor(y)), t.height, t.wrap_t),
+                                wrap_coordinate(int(std::floor(z)), t.depth, t.wrap_r))];
+    }
+    const float x0f = std::floor(x - 0.5f);
+    const float y0f = std::floor(y - 0.5f);
+    const float z0f = std::floor(z - 0.5f);
+    const float ax = x - 0.5f - x0f;
+    const float ay = y - 0.5f - y0f;
+    const float az = z - 0.5f - z0f;
+    // The two wrapped indices per axis, each computed once (a sphere tracer's inner loop).
+    const int x0 = wrap_coordinate(int(x0f), t.width, t.wrap_s);
+    const int x1 = wrap_coordinate(int(x0f) + 1, t.width, t.wrap_s);
+    const int y0 = wrap_coordinate(int(y0f), t.height, t.wrap_t);
+    const int y1 = wrap_coordinate(int(y0f) + 1, t.height, t.wrap_t);
+    const int z0 = wrap_coordinate(int(z0f), t.depth, t.wrap_r);
+    const int z1 = wrap_coordinate(int(z0f) + 1, t.depth, t.wrap_r);
+    const auto slice = [&](int zi) {
+        const vec4* row0 = &t.texels[t.index(0, y0, zi)];
+        const vec4* row1 = &t.texels[t.index(0, y1, zi)];
+        return mix(mix(row0[x0], row0[x1], ax), mix(row1[x0], row1[x1], ax), ay);
+    };
+    return mix(slice(z0), slice(z1), az);
+}
+
 }  // namespace detail
 
 // GL 4.5 section 8.14.2 for arrays: the layer is clamp(floor(layer + 0.5), 0, layers - 1), and
@@ -171,6 +214,26 @@ inline vec4 texelFetch(sampler2D s, ivec2 texel, int lod) {
         return vec4(0.0f);
     }
     return level.texels[std::size_t(texel.y) * level.width + texel.x];
+}
+
+// GL 4.5 section 8.14.2 for a 3D texture; it has one level here, so the LOD selects nothing.
+inline vec4 textureLod(sampler3D s, vec3 p, float /*lod*/) {
+    return detail::sample_volume(*s.texture, detail::finite_or_zero(p));
+}
+
+// Level 0's size, the only level (any other lod is undefined in GL).
+inline ivec3 textureSize(sampler3D s, int /*lod*/) {
+    return ivec3(s.texture->width, s.texture->height, s.texture->depth);
+}
+
+// Out-of-range texel or level reads as zero (GL robust-access behaviour), as for sampler2D.
+inline vec4 texelFetch(sampler3D s, ivec3 texel, int lod) {
+    const Texture3D& t = *s.texture;
+    if (lod != 0 || texel.x < 0 || texel.y < 0 || texel.z < 0 || texel.x >= t.width ||
+        texel.y >= t.height || texel.z >= t.depth) {
+        return vec4(0.0f);
+    }
+    return t.texels[t.index(texel.x, texel.y, texel.z)];
 }
 
 }  // namespace parallax::shader

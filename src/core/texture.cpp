@@ -1,6 +1,7 @@
 #include "core/texture.hpp"
 
 #include <cstddef>
+#include <string>
 
 #include "core/error.hpp"
 
@@ -65,6 +66,25 @@ Texture2D make_texture(const ImageF& image, Wrap wrap, Filter filter, MipFilter 
         texture.levels.push_back(half_level(texture.levels.back()));
     }
     return texture;
+}
+
+Texture3D make_texture_3d(int width, int height, int depth, Wrap wrap_s, Wrap wrap_t, Wrap wrap_r,
+                          Filter filter) {
+    if (width <= 0 || height <= 0 || depth <= 0) {
+        throw Error("cannot make a 3D texture of " + std::to_string(width) + "x" +
+                    std::to_string(height) + "x" + std::to_string(depth) +
+                    " texels (expected at least 1 on every axis)");
+    }
+    Texture3D t;
+    t.width = width;
+    t.height = height;
+    t.depth = depth;
+    t.wrap_s = wrap_s;
+    t.wrap_t = wrap_t;
+    t.wrap_r = wrap_r;
+    t.filter = filter;
+    t.texels.assign(std::size_t(width) * std::size_t(height) * std::size_t(depth), glm::vec4(0.0f));
+    return t;
 }
 
 }  // namespace parallax

@@ -2,6 +2,7 @@
 // (wrap and filter). The GLSL functions in glsl_compat.hpp read it by GL's rules.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "core/glm_config.hpp"
@@ -39,6 +40,31 @@ struct Texture2DArray {
     Wrap wrap_t = Wrap::repeat;     // along y
     Filter filter = Filter::linear;
 };
+
+// GL_TEXTURE_3D with one level, no mips: a volume of width x height x depth texels, trilinear
+// (or nearest) with a wrap mode per axis (s, t, r), as GL's sampler has. One level is enough for
+// the volumes the techniques read (sphere tracing's distance volume, Donnelly 2005), which are
+// sampled at a point, never minified over an area.
+struct Texture3D {
+    int width = 0;
+    int height = 0;
+    int depth = 0;
+    std::vector<glm::vec4> texels;  // [(z * height + y) * width + x]; z = 0 is r in [0, 1/depth)
+    Wrap wrap_s = Wrap::repeat;     // along x
+    Wrap wrap_t = Wrap::repeat;     // along y
+    Wrap wrap_r = Wrap::repeat;     // along z
+    Filter filter = Filter::linear;
+
+    std::size_t index(int x, int y, int z) const {
+        return (std::size_t(z) * std::size_t(height) + std::size_t(y)) * std::size_t(width) +
+               std::size_t(x);
+    }
+};
+
+// A width x height x depth volume of zero texels (RGBA 0) with the given sampler state, for a
+// baker to fill through index(). Throws parallax::Error for a size below 1 on any axis.
+Texture3D make_texture_3d(int width, int height, int depth, Wrap wrap_s, Wrap wrap_t, Wrap wrap_r,
+                          Filter filter = Filter::linear);
 
 // Builds the full mip chain of `image` (1 to 4 channels; missing channels read as GL does:
 // G = B = 0, A = 1). Image row 0 is the top of the picture; it becomes the texture's last row, so
