@@ -67,7 +67,7 @@ parallax_module(truth)
 target_link_libraries(parallax_truth PUBLIC parallax_core parallax_cpu parallax_embree
                       PRIVATE TBB::tbb fmt::fmt)
 
-# gpu: EGL context, GL programs, the GPU renderer.
+# gpu: EGL context, GL programs, texture uploads, the GPU renderer.
 parallax_module(gpu)
 target_link_libraries(parallax_gpu PUBLIC parallax_core PRIVATE PkgConfig::EPOXY)
 

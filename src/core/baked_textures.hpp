@@ -21,7 +21,7 @@ namespace parallax {
 // weights, functions, silhouette): slot i takes texture unit first_texture_unit + i.
 struct BakedSlot {
     const char* glsl_name;  // its member, e.g. "weights": the GPU sets u_baked.<kind>.<name>
-    std::variant<const Texture2D*, const Texture2DArray*> texture;
+    std::variant<const Texture2D*, const Texture2DArray*, const Texture3D*> texture;
 };
 
 // One non-texture member of a kind's GLSL struct, e.g. "params.polar_count".

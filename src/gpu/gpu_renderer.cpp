@@ -16,6 +16,7 @@
 #include "core/technique_parameters.hpp"
 #include "gpu/gl_context.hpp"
 #include "gpu/gl_program.hpp"
+#include "gpu/texture_upload.hpp"
 
 namespace parallax {
 namespace {
@@ -54,7 +55,7 @@ struct TextureObject {
 // object they came from.
 struct BakedObjects {
     std::vector<GLuint> textures;
-    std::vector<GLenum> targets;  // GL_TEXTURE_2D or GL_TEXTURE_2D_ARRAY, by slot
+    std::vector<GLenum> targets;  // GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY or GL_TEXTURE_3D, by slot
     // Held, so no other object can take its address while these are on the GPU.
     std::shared_ptr<const BakedTextures> data;
 
@@ -64,60 +65,13 @@ struct BakedObjects {
     ~BakedObjects() { glDeleteTextures(GLsizei(textures.size()), textures.data()); }
 };
 
-GLint gl_wrap(Wrap w) {
-    return w == Wrap::repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-}
-
-// The CPU's own mip chain, level by level, so both sides sample identical texels; sampler
-// state as in Texture2D. Into the texture bound to GL_TEXTURE_2D.
-void upload_texture_2d(const Texture2D& t) {
-    const GLsizei levels = GLsizei(t.levels.size());
-    glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGBA32F, t.levels[0].width, t.levels[0].height);
-    for (GLsizei i = 0; i < levels; ++i) {
-        glTexSubImage2D(GL_TEXTURE_2D, i, 0, 0, t.levels[i].width, t.levels[i].height, GL_RGBA,
-                        GL_FLOAT, t.levels[i].texels.data());
-    }
-    const bool linear = t.filter == Filter::linear;
-    GLint min_filter = linear ? GL_LINEAR : GL_NEAREST;
-    if (t.mip_filter == MipFilter::nearest) {
-        min_filter = linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
-    } else if (t.mip_filter == MipFilter::linear) {
-        min_filter = linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(t.wrap));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(t.wrap));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, linear ? GL_LINEAR : GL_NEAREST);
-}
-
-// Into the texture bound to GL_TEXTURE_2D_ARRAY (one level).
-void upload_texture_2d_array(const Texture2DArray& a) {
-    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, a.width, a.height, a.layers);
-    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, a.width, a.height, a.layers, GL_RGBA, GL_FLOAT,
-                    a.texels.data());
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, gl_wrap(a.wrap_s));
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, gl_wrap(a.wrap_t));
-    const GLint filter = a.filter == Filter::linear ? GL_LINEAR : GL_NEAREST;
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
-}
-
 std::unique_ptr<BakedObjects> upload_baked(const std::shared_ptr<const BakedTextures>& data) {
     auto o = std::make_unique<BakedObjects>();
     o->data = data;
     for (const BakedSlot& slot : data->slots()) {
-        GLuint texture = 0;
-        glGenTextures(1, &texture);
-        o->textures.push_back(texture);
-        if (const auto* t = std::get_if<const Texture2D*>(&slot.texture)) {
-            o->targets.push_back(GL_TEXTURE_2D);
-            glBindTexture(GL_TEXTURE_2D, texture);
-            upload_texture_2d(**t);
-        } else {
-            o->targets.push_back(GL_TEXTURE_2D_ARRAY);
-            glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
-            upload_texture_2d_array(*std::get<const Texture2DArray*>(slot.texture));
-        }
+        const GlTexture t = upload_slot_texture(slot);
+        o->textures.push_back(t.name);
+        o->targets.push_back(t.target);
     }
     return o;
 }
@@ -196,10 +150,8 @@ std::unique_ptr<MeshObjects> upload_mesh(const Mesh& mesh) {
 // The material, on texture unit 0.
 std::unique_ptr<TextureObject> upload_texture(const Texture2D& t) {
     auto o = std::make_unique<TextureObject>();
-    glGenTextures(1, &o->texture);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, o->texture);
-    upload_texture_2d(t);
+    o->texture = upload_texture_2d(t).name;
     return o;
 }
 
