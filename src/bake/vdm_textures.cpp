@@ -12,17 +12,6 @@ void put(Texture2DArray& t, int layer, int x, int y, int channel, float value) {
     t.texels[(std::size_t(layer) * t.height + y) * t.width + x][channel] = value;
 }
 
-Texture2DArray make_array(int width, int height, int layers, Wrap wrap_s, Wrap wrap_t) {
-    Texture2DArray t;
-    t.width = width;
-    t.height = height;
-    t.layers = layers;
-    t.wrap_s = wrap_s;
-    t.wrap_t = wrap_t;
-    t.texels.assign(std::size_t(width) * height * layers, glm::vec4(0.0f));
-    return t;
-}
-
 void check_rank(int rank, const char* what) {
     if (rank <= 0 || rank % 4 != 0 || rank > 4 * shader::MAX_VDM_GROUPS) {
         throw Error(std::string("VDM table: ") + what + " rank " + std::to_string(rank) +
@@ -82,8 +71,8 @@ VdmTextures make_vdm_textures(const VdmCompressed& table, std::uint64_t material
     out.silhouette_rank = table.silhouette_rank;
     out.material_hash = material_hash;
 
-    out.weights =
-        make_array(l.size, l.size, groups + silhouette_groups, Wrap::repeat, Wrap::repeat);
+    out.weights = make_texture_2d_array(l.size, l.size, groups + silhouette_groups, Wrap::repeat,
+                                        Wrap::repeat);
     for (int texel = 0; texel < l.texel_count(); ++texel) {
         const int x = texel % l.size;
         const int y = texel / l.size;
@@ -98,8 +87,9 @@ VdmTextures make_vdm_textures(const VdmCompressed& table, std::uint64_t material
     }
 
     // x = azimuth (periodic), y = polar angle (clamped: beyond max_polar the last sample holds).
-    out.functions = make_array(l.azimuth_count, l.polar_count, groups * l.curvature_count,
-                               Wrap::repeat, Wrap::clamp_to_edge);
+    out.functions =
+        make_texture_2d_array(l.azimuth_count, l.polar_count, groups * l.curvature_count,
+                              Wrap::repeat, Wrap::clamp_to_edge);
     for (int r = 0; r < table.rank; ++r) {
         for (int i = 0; i < l.curvature_count; ++i) {
             for (int j = 0; j < l.azimuth_count; ++j) {
@@ -113,8 +103,8 @@ VdmTextures make_vdm_textures(const VdmCompressed& table, std::uint64_t material
     }
 
     // x = azimuth, y = curvature sample (clamped).
-    out.silhouette = make_array(l.azimuth_count, l.curvature_count, silhouette_groups, Wrap::repeat,
-                                Wrap::clamp_to_edge);
+    out.silhouette = make_texture_2d_array(l.azimuth_count, l.curvature_count, silhouette_groups,
+                                           Wrap::repeat, Wrap::clamp_to_edge);
     for (int r = 0; r < table.silhouette_rank; ++r) {
         for (int i = 0; i < l.curvature_count; ++i) {
             for (int j = 0; j < l.azimuth_count; ++j) {

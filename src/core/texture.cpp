@@ -68,6 +68,23 @@ Texture2D make_texture(const ImageF& image, Wrap wrap, Filter filter, MipFilter 
     return texture;
 }
 
+Texture2DArray make_texture_2d_array(int width, int height, int layers, Wrap wrap_s, Wrap wrap_t) {
+    if (width <= 0 || height <= 0 || layers <= 0) {
+        throw Error("cannot make a 2D array texture of " + std::to_string(width) + "x" +
+                    std::to_string(height) + "x" + std::to_string(layers) +
+                    " texels (expected at least 1 on every axis)");
+    }
+    Texture2DArray t;
+    t.width = width;
+    t.height = height;
+    t.layers = layers;
+    t.wrap_s = wrap_s;
+    t.wrap_t = wrap_t;
+    t.texels.assign(std::size_t(width) * std::size_t(height) * std::size_t(layers),
+                    glm::vec4(0.0f));
+    return t;
+}
+
 Texture3D make_texture_3d(int width, int height, int depth, Wrap wrap_s, Wrap wrap_t, Wrap wrap_r,
                           Filter filter) {
     if (width <= 0 || height <= 0 || depth <= 0) {

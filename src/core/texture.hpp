@@ -61,6 +61,10 @@ struct Texture3D {
     }
 };
 
+// width x height texels x `layers` layers of zeros (RGBA 0) with the given wrap modes and
+// linear filtering, for a baker to fill. Throws parallax::Error for a size below 1.
+Texture2DArray make_texture_2d_array(int width, int height, int layers, Wrap wrap_s, Wrap wrap_t);
+
 // A width x height x depth volume of zero texels (RGBA 0) with the given sampler state, for a
 // baker to fill through index(). Throws parallax::Error for a size below 1 on any axis.
 Texture3D make_texture_3d(int width, int height, int depth, Wrap wrap_s, Wrap wrap_t, Wrap wrap_r,
