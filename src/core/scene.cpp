@@ -299,13 +299,21 @@ shader::TechniqueParams technique_params(const SceneDescription& s) {
     return p;
 }
 
-void require_baked_data(const Scene& scene) {
+const DataKindInfo* missing_baked_data(const Scene& scene) {
     const TechniqueInfo& technique = technique_info(scene.description.technique);
     for (const DataKindInfo& kind : all_data_kinds()) {
         if (technique.reads(kind.id) && !scene.baked[std::size_t(kind.id)]) {
-            throw Error(std::string("technique '") + technique.name + "' needs its " + kind.name +
-                        " table (parallax bake " + kind.name + "): the scene has none");
+            return &kind;
         }
+    }
+    return nullptr;
+}
+
+void require_baked_data(const Scene& scene) {
+    if (const DataKindInfo* kind = missing_baked_data(scene)) {
+        throw Error(std::string("technique '") + technique_info(scene.description.technique).name +
+                    "' needs its " + kind->name + " table (parallax bake " + kind->name +
+                    "): the scene has none");
     }
 }
 

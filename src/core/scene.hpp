@@ -86,8 +86,11 @@ struct Scene {
 
 Scene build_scene(const SceneDescription& description);
 
-// Throws parallax::Error naming the technique, the data kind and how to make it when the
-// scene's technique reads a kind the scene has not got.
+// The first kind of baked data the scene's technique reads and the scene has not got; null
+// when it has them all.
+const DataKindInfo* missing_baked_data(const Scene& scene);
+// Throws parallax::Error naming the technique, the data kind and how to make it when
+// missing_baked_data finds one.
 void require_baked_data(const Scene& scene);
 
 // The shared-code parameter struct for this scene (lod and height_lod are set per pixel by

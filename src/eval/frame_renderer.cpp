@@ -13,17 +13,6 @@ std::string surface_key(const Scene& scene) {
            std::to_string(d.depth_scale);
 }
 
-// The scene lacks a kind of baked data its technique reads.
-bool lacks_baked_data(const Scene& scene) {
-    const TechniqueInfo& technique = technique_info(scene.description.technique);
-    for (const DataKindInfo& kind : all_data_kinds()) {
-        if (technique.reads(kind.id) && !scene.baked[std::size_t(kind.id)]) {
-            return true;
-        }
-    }
-    return false;
-}
-
 }  // namespace
 
 FrameRenderer::FrameRenderer(Backend backend, TruthOptions truth_options,
@@ -45,7 +34,7 @@ void FrameRenderer::attach_baked_data(Scene& scene, DataKinds kinds) {
 }
 
 Frame FrameRenderer::render(const Scene& scene) {
-    if (lacks_baked_data(scene)) {
+    if (missing_baked_data(scene) != nullptr) {
         Scene with_data = scene;
         attach_baked_data(with_data);
         return render(with_data);
