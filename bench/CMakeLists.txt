@@ -21,3 +21,7 @@ add_executable(parallax_truth_accuracy_sweep truth_accuracy_sweep.cpp)
 target_include_directories(parallax_truth_accuracy_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(parallax_truth_accuracy_sweep PRIVATE parallax_truth fmt::fmt)
 parallax_warnings(parallax_truth_accuracy_sweep)
+
+add_executable(parallax_distance_bake_bench distance_bake_bench.cpp)
+target_link_libraries(parallax_distance_bake_bench PRIVATE parallax_bake benchmark::benchmark)
+parallax_warnings(parallax_distance_bake_bench)

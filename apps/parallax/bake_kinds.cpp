@@ -95,11 +95,31 @@ std::function<void(BakeSettings&, bool)> add_vdm_flags(CLI::App& vdm) {
     };
 }
 
+std::function<void(BakeSettings&, bool)> add_distance_flags(CLI::App& distance) {
+    auto slices = std::make_shared<int>(DistanceBakeOptions{}.slices);
+    distance
+        .add_option("--slices", *slices,
+                    "Voxel layers over the shell's depth (2 to 256); the volume has the "
+                    "material's texels per layer")
+        ->capture_default_str();
+    return [slices](BakeSettings& settings, bool /*to_cache*/) {
+        if (*slices < 2 || *slices > 256) {
+            throw Error(fmt::format("--slices: expected 2 to 256, got {}", *slices));
+        }
+        settings.distance_bake.slices = *slices;
+    };
+}
+
 const BakeKindCommand kCommands[] = {
     {DataKind::vdm,
      "Bake the view-dependent displacement table of a material (Wang et al. 2003): rays cast "
      "with Embree over its height field bent to each curvature, then compressed (SVD)",
      add_vdm_flags},
+    {DataKind::distance,
+     "Bake the distance volume that sphere-trace steps through (Donnelly 2005): the exact "
+     "Euclidean distance to a hull of the bilinear height field, per voxel over (u, v, height), "
+     "tiling, in linear time (Felzenszwalb & Huttenlocher 2012)",
+     add_distance_flags},
 };
 
 }  // namespace

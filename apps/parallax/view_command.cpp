@@ -47,9 +47,10 @@ void check_shader_technique(Technique technique) {
         throw Error(std::string("--technique: the viewer draws shader techniques on the GPU; '") +
                     info.name + "' is ray traced on the CPU (use parallax render)");
     }
-    if (info.baked_data != 0) {
+    if (!bakes_interactively(info)) {
         throw Error(std::string("--technique: the viewer does not draw '") + info.name +
-                    "' yet (its table is baked offline; use parallax render --technique " +
+                    "' yet (its table takes too long to bake interactively; use parallax render "
+                    "--technique " +
                     info.name + ")");
     }
 }
@@ -73,6 +74,11 @@ void run_viewer(const ViewFlags& flags) {
     }
     ViewSettings settings = initial_view_settings(description);
     Scene scene = build_scene(settings.scene);  // input errors before a window opens
+    // Baked data (a table file, the cache, or a bake of about a second) when the technique needs
+    // it: after a material change or a switch of technique. It stays while the depth slider
+    // moves (bakes_interactively: such data bounds any depth).
+    BakedDataSource baked_data(flags.scene.bake_settings());
+    baked_data.attach(scene);
 
     ViewWindow window(width, height, "parallax view");
     GpuRenderer renderer{GpuRenderer::UseCurrentContext{}};
@@ -102,6 +108,7 @@ void run_viewer(const ViewFlags& flags) {
             scene.description = settings.scene;
             scene.description.width = size.x;
             scene.description.height = size.y;
+            baked_data.attach(scene);  // nothing to do unless a slot it reads is empty
             gpu_ms = renderer.draw(scene) * 1e3;
             display.draw(
                 renderer.targets(),

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "bake/bakers.hpp"
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/technique_parameters.hpp"
@@ -39,8 +40,11 @@ bool picker(const char* label, const std::vector<std::string>& items, int& selec
 
 void technique_picker(Technique& technique) {
     if (ImGui::BeginCombo("technique", technique_info(technique).name)) {
-        // Not vdm yet: its table takes seconds to bake (docs/techniques/vdm.md, "Limits").
-        for (const TechniqueInfo& t : material_only_techniques()) {
+        // Not vdm yet: its table takes tens of seconds to bake (docs/techniques/vdm.md, "Limits").
+        for (const TechniqueInfo& t : shader_techniques()) {
+            if (!bakes_interactively(t)) {
+                continue;
+            }
             if (ImGui::Selectable(t.name, t.id == technique)) {
                 technique = t.id;
             }

@@ -6,4 +6,5 @@
 // baked data (BakedTextures::attach).
 struct BakedData {
     VdmTable vdm;
+    DistanceVolume distance;
 };

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "bake/distance_file.hpp"
+#include "bake/distance_source.hpp"
 #include "bake/vdm_file.hpp"
 #include "bake/vdm_source.hpp"
 #include "core/error.hpp"
@@ -49,8 +51,31 @@ std::string material_and_depth(const Scene& scene) {
            std::to_string(scene.description.depth_scale);
 }
 
+std::shared_ptr<const BakedTextures> distance_source(const Scene& scene, const BakeSettings& s) {
+    return distance_for_scene(scene, s.table_files[std::size_t(DataKind::distance)],
+                              s.distance_bake, s.log);
+}
+
+std::string distance_bake_to_file(const Scene& scene, const BakeSettings& s,
+                                  const std::filesystem::path& file) {
+    double seconds = 0.0;
+    const DistanceVolume volume = bake_scene_distance(scene, s.distance_bake, s.log, &seconds);
+    write_distance_file(file, volume, scene.material.hash, /*overwrite=*/true);
+    return fmt::format(
+        "distance: {}, {} x {} x {} voxels in {:.2f} s, max distance {:.3g} uv, "
+        "{:.2f} MB",
+        scene.material.name, volume.width, volume.height, volume.slices, seconds,
+        volume.max_distance, double(volume.codes.size()) / 1e6);
+}
+
+std::filesystem::path distance_cache(const Scene& scene, const BakeSettings& s) {
+    return distance_cache_file(scene, s.distance_bake);
+}
+
 constexpr BakerInfo kBakers[] = {
-    {DataKind::vdm, vdm_source, material_and_depth, vdm_bake_to_file, vdm_cache_file},
+    {DataKind::vdm, vdm_source, material_and_depth, vdm_bake_to_file, vdm_cache_file, false},
+    {DataKind::distance, distance_source, material_and_depth, distance_bake_to_file, distance_cache,
+     true},
 };
 static_assert(std::size(kBakers) == kDataKindCount, "one baker per DataKind");
 
@@ -66,6 +91,15 @@ const BakerInfo& baker_info(DataKind kind) {
         throw Error("internal error: the baker table is not in DataKind order");
     }
     return info;
+}
+
+bool bakes_interactively(const TechniqueInfo& technique) {
+    for (const BakerInfo& baker : kBakers) {
+        if (technique.reads(baker.kind) && !baker.interactive) {
+            return false;
+        }
+    }
+    return true;
 }
 
 void BakedDataSource::attach(Scene& scene) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "bake/distance_bake.hpp"
 #include "bake/vdm_bake.hpp"
 #include "bake/vdm_compress.hpp"
 #include "core/scene.hpp"
@@ -23,6 +24,7 @@ struct BakeSettings {
     std::array<std::filesystem::path, kDataKindCount> table_files;
     VdmBakeOptions vdm_bake;  // its layout's depth_scale is replaced by the scene's
     VdmCompressOptions vdm_compress;
+    DistanceBakeOptions distance_bake;
     std::FILE* log = stderr;  // progress of a bake and cache notes; null: silent
 };
 
@@ -40,7 +42,14 @@ struct BakerInfo {
                                 const std::filesystem::path& file);
     // The cache file that for_scene reads for this scene and these settings.
     std::filesystem::path (*cache_file)(const Scene& scene, const BakeSettings& settings);
+    // Bakes in about a second at the default settings, and its data stays valid (if less tight)
+    // when only the depth scale changes: the viewer bakes it when it needs it and keeps it while
+    // the depth slider moves. vdm's table takes tens of seconds and is exact for one depth only.
+    bool interactive;
 };
+
+// Every kind the technique reads has an interactive baker (the viewer draws it).
+bool bakes_interactively(const TechniqueInfo& technique);
 
 std::span<const BakerInfo> all_bakers();
 const BakerInfo& baker_info(DataKind kind);

@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 
 #include "bake/bake_cache.hpp"
+#include "bake/file_bytes.hpp"
 #include "bake/vdm_bake.hpp"
 #include "bake/vdm_compress_quantize.hpp"
-#include "bake/vdm_file_bytes.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
@@ -23,8 +23,8 @@
 namespace parallax {
 namespace {
 
-using vdm_file_bytes::Reader;
-using vdm_file_bytes::Writer;
+using file_bytes::Reader;
+using file_bytes::Writer;
 
 constexpr char kMagic[8] = {'P', 'L', 'X', 'V', 'D', 'M', '\0', '\n'};
 // magic, version, 7 layout fields, 2 ranks, quantization, reserved, material hash, payload byte

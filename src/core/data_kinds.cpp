@@ -10,6 +10,9 @@ constexpr DataKindInfo kDataKinds[] = {
     {DataKind::vdm, "vdm", "vdm",
      "view-dependent displacement table d(u,v,theta,phi,c), factorized (Wang et al. 2003)", ".vdm",
      "vdm_table", 1},
+    {DataKind::distance, "distance", "distance",
+     "distance volume over (u, v, height), exact to a hull of the bilinear field (Donnelly 2005)",
+     ".pxdist", "distance_volume", 4},
 };
 static_assert(std::size(kDataKinds) == kDataKindCount, "one row per DataKind");
 

@@ -13,9 +13,10 @@
 namespace parallax {
 
 enum class DataKind {
-    vdm,  // view-dependent displacement table d(u, v, θ, φ, c): src/bake/vdm_*.cpp
+    vdm,       // view-dependent displacement table d(u, v, θ, φ, c): src/bake/vdm_*.cpp
+    distance,  // distance volume over (u, v, height) for sphere tracing: src/bake/distance_*.cpp
 };
-inline constexpr int kDataKindCount = 1;
+inline constexpr int kDataKindCount = 2;
 
 // The kinds a technique reads, one bit per DataKind.
 using DataKinds = std::uint32_t;
@@ -31,7 +32,8 @@ struct DataKindInfo {
     const char* file_extension;  // of its table files, e.g. ".vdm"
     const char* sidecar_key;     // the frame sidecar's technique.<key> that identifies the table
     int first_texture_unit;      // its textures take units [first, first + slot count); the
-                                 // material has unit 0
+                                 // material has unit 0, and 13 to 15 are the GPU renderer's
+                                 // parking units (gpu_renderer.cpp, park_baked_samplers)
 };
 
 std::span<const DataKindInfo> all_data_kinds();

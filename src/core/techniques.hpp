@@ -34,6 +34,7 @@ enum class Technique {
     pom,
     relief,
     secant,
+    sphere_trace,
     vdm,
     truth
 };

@@ -14,6 +14,12 @@ enum class Wrap { repeat, clamp_to_edge };
 enum class Filter { nearest, linear };
 // GL_*_MIPMAP_* minification: which levels a fetch reads. `none` reads level 0 only.
 enum class MipFilter { none, nearest, linear };
+// The GL internal format a texture is uploaded in. rgba32f keeps every float; r8_unorm keeps the
+// red channel as GL_R8, for volumes whose baker wrote only values k / 255 (k an integer in
+// [0, 255]) there, which GL_R8 holds exactly: a quarter of the bytes of R32F, a sixteenth of
+// RGBA32F. The CPU's sampler reads the floats either way, so the baker must also set green and
+// blue to 0 and alpha to 1, as GL reads them from GL_R8.
+enum class TexelStorage { rgba32f, r8_unorm };
 
 struct TextureLevel {
     int width = 0;
@@ -54,6 +60,7 @@ struct Texture3D {
     Wrap wrap_t = Wrap::repeat;     // along y
     Wrap wrap_r = Wrap::repeat;     // along z
     Filter filter = Filter::linear;
+    TexelStorage storage = TexelStorage::rgba32f;  // on the GPU
 
     std::size_t index(int x, int y, int z) const {
         return (std::size_t(z) * std::size_t(height) + std::size_t(y)) * std::size_t(width) +

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <set>
+#include <string_view>
 #include <type_traits>
 #include <variant>
 
@@ -267,6 +268,35 @@ void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set
     glUniform3fv(at("u_light.radiance"), 1, &light.radiance[0]);
 }
 
+// Every member of u_baked stays in the program (the fragment pipeline passes the whole struct),
+// and GL refuses a draw where two active samplers of different types share a unit, even one no
+// fragment reads. So after linking, every sampler of u_baked is parked on a unit of its own type
+// (above the data kinds' units, which set_uniforms assigns to the kinds a scene has): an absent
+// kind's sampler reads an empty unit and is never called.
+void park_baked_samplers(GLuint program) {
+    GLint count = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+    glUseProgram(program);
+    for (GLint i = 0; i < count; ++i) {
+        char name[256];
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program, GLuint(i), sizeof name, nullptr, &size, &type, name);
+        if (std::string_view(name).rfind("u_baked.", 0) != 0) {
+            continue;
+        }
+        // GL 4.5 guarantees 16 fragment texture units; the kinds use units 1 to 12.
+        const GLint unit = type == GL_SAMPLER_2D         ? 13
+                           : type == GL_SAMPLER_2D_ARRAY ? 14
+                           : type == GL_SAMPLER_3D       ? 15
+                                                         : -1;
+        if (unit >= 0) {
+            glUniform1i(glGetUniformLocation(program, name), unit);
+        }
+    }
+    glUseProgram(0);
+}
+
 // GL's rows start at the bottom; the Frame's at the top.
 std::vector<glm::vec4> read_target(int index, int width, int height) {
     std::vector<glm::vec4> pixels(std::size_t(width) * height);
@@ -368,6 +398,7 @@ unsigned GpuRenderer::program_for(Technique technique) {
     const unsigned program =
         compile_program(assemble_glsl(defines, {"glsl/render.vert"}, variants),
                         assemble_glsl(defines, {"glsl/render.frag"}, variants));
+    park_baked_samplers(program);
     programs_[key] = program;
     return program;
 }

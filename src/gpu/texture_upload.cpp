@@ -64,7 +64,8 @@ GlTexture upload_texture_2d_array(const Texture2DArray& a) {
 // One level (Texture3D has no mips), so the minification filter has no mipmap part.
 GlTexture upload_texture_3d(const Texture3D& v) {
     const GlTexture g = new_texture(GL_TEXTURE_3D);
-    glTexStorage3D(GL_TEXTURE_3D, 1, GL_RGBA32F, v.width, v.height, v.depth);
+    const GLenum format = v.storage == TexelStorage::r8_unorm ? GL_R8 : GL_RGBA32F;
+    glTexStorage3D(GL_TEXTURE_3D, 1, format, v.width, v.height, v.depth);
     glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, v.width, v.height, v.depth, GL_RGBA, GL_FLOAT,
                     v.texels.data());
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, gl_wrap(v.wrap_s));

@@ -16,8 +16,8 @@ struct GlTexture {
     unsigned target = 0;
 };
 
-// Each makes a new texture object, immutable storage in RGBA32F, and leaves it bound to its
-// target on the active texture unit.
+// Each makes a new texture object, immutable storage in RGBA32F (a volume: its `storage`), and
+// leaves it bound to its target on the active texture unit.
 GlTexture upload_texture_2d(const Texture2D& t);
 GlTexture upload_texture_2d_array(const Texture2DArray& a);
 GlTexture upload_texture_3d(const Texture3D& v);

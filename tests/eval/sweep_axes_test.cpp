@@ -31,6 +31,8 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "relief layers=32 refinements=5",
                                                "secant layers=8 refinements=5",
                                                "secant layers=32 refinements=5",
+                                               "sphere-trace layers=8 refinements=5",
+                                               "sphere-trace layers=32 refinements=5",
                                                "vdm",
                                                "vdm shadows"};
     EXPECT_EQ(names, expected);
@@ -58,9 +60,9 @@ TEST(SweepAxes, ErrorsNameTheFlag) {
         validate(s);
         ADD_FAILURE() << "an empty --layers with steep, pom, relief and secant in the sweep";
     } catch (const Error& e) {
-        EXPECT_STREQ(
-            e.what(),
-            "--layers: the sweep needs at least one value for steep, pom, relief and secant");
+        EXPECT_STREQ(e.what(),
+                     "--layers: the sweep needs at least one value for steep, pom, relief, secant "
+                     "and sphere-trace");
     }
     s = quick_sweep();
     s.axis_values["iterations"] = {0};

@@ -5,8 +5,8 @@
 // paths themselves are covered by tests/bake/vdm_file_test.cpp.
 #include <vector>
 
+#include "bake/file_bytes.hpp"
 #include "bake/vdm_file.hpp"
-#include "bake/vdm_file_bytes.hpp"
 #include "core/hash.hpp"
 #include "fuzz_input.hpp"
 
@@ -18,7 +18,7 @@ constexpr std::size_t kPayloadChecksumOffset = 72;
 constexpr std::size_t kFixedHeaderBytes = 80;
 
 std::uint32_t u32_at(const std::vector<std::uint8_t>& bytes, std::size_t offset) {
-    parallax::vdm_file_bytes::Reader reader(bytes.data() + offset, 4);
+    parallax::file_bytes::Reader reader(bytes.data() + offset, 4);
     return reader.u32();
 }
 

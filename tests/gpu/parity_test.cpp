@@ -22,7 +22,7 @@
 #include "cpu/cpu_renderer.hpp"
 #include "gpu/gl_program.hpp"
 #include "gpu/gpu_renderer.hpp"
-#include "support/small_vdm.hpp"
+#include "support/small_baked_data.hpp"
 
 namespace parallax {
 namespace {
@@ -80,6 +80,8 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
         // is tested.
         scene.baked[std::size_t(DataKind::vdm)] =
             testing::small_vdm(scene.texture, scene.material.hash, d.depth_scale, 8, 64);
+        scene.baked[std::size_t(DataKind::distance)] = testing::small_distance(
+            scene.texture, scene.material.hash, d.depth_scale, DistanceBakeOptions{}.slices);
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
         std::vector<std::pair<Technique, bool>> runs;  // technique, shadows
         for (const TechniqueInfo& t : shader_techniques()) {
@@ -139,6 +141,7 @@ TEST(GpuParity, EveryHeightLodPolicy) {
         d.camera.pitch_deg = 15.0f;
         d.min_layers = d.max_layers = 8;  // steps of ~3 texels: `step` reads level ~1.6
         Scene scene = build_scene(d);
+        testing::attach_every_small_baked_data(scene);
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
         for (const TechniqueInfo& t : shader_techniques()) {
             if (t.height_search == HeightSearch::none) {

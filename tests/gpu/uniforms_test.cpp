@@ -14,7 +14,7 @@
 #include "core/scene.hpp"
 #include "core/technique_parameters.hpp"
 #include "gpu/gpu_renderer.hpp"
-#include "support/small_vdm.hpp"
+#include "support/small_baked_data.hpp"
 
 namespace parallax {
 namespace {
@@ -73,7 +73,7 @@ TEST(GpuUniforms, EveryActiveUniformOfEveryTechniqueIsSet) {
     d.width = 32;
     d.height = 18;
     Scene scene = build_scene(d);
-    testing::attach_small_vdm(scene);  // vdm's program reads its table's textures
+    testing::attach_every_small_baked_data(scene);  // programs that read baked textures
     for (const TechniqueInfo& t : shader_techniques()) {
         scene.description.technique = t.id;
         gpu.draw(scene);
@@ -91,6 +91,24 @@ TEST(GpuUniforms, EveryActiveUniformOfEveryTechniqueIsSet) {
                     << " is active but the renderer never sets it (it reads 0 on the GPU)";
             }
         }
+    }
+}
+
+// A scene has only the kinds its technique reads (as the CLI gives it), yet every program keeps
+// every member of u_baked: GL refuses a draw where samplers of two types share a unit, so the
+// samplers of absent kinds must be parked apart (gpu_renderer.cpp, park_baked_samplers). Each
+// technique draws with only its own data, after a technique with other data, without a GL error.
+TEST(GpuUniforms, EachTechniqueDrawsWithOnlyItsOwnBakedData) {
+    GpuRenderer gpu;
+    SceneDescription d;
+    d.material.builtin_size = 32;
+    d.width = 32;
+    d.height = 18;
+    for (const TechniqueInfo& t : shader_techniques()) {
+        d.technique = t.id;
+        Scene scene = build_scene(d);
+        testing::attach_small_baked_data(scene);
+        EXPECT_NO_THROW(gpu.draw(scene)) << t.name;
     }
 }
 

@@ -9,7 +9,7 @@
 #include "core/procedural_materials.hpp"
 #include "core/scene.hpp"
 #include "cpu/cpu_renderer.hpp"
-#include "support/small_vdm.hpp"
+#include "support/small_baked_data.hpp"
 
 namespace parallax {
 namespace {
@@ -36,9 +36,9 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
             d.max_layers = shader::MAX_LAYERS;
             d.iterations = shader::MAX_SLOPE_ITERATIONS;
             Scene scene = build_scene(d);
-            // vdm's table is for depth 0.05 at every depth here: wrong pictures at the other
-            // depths, but what this test checks (finite, bounded) must hold for any table.
-            testing::attach_small_vdm(scene);
+            // The tables are for depth 0.05 at every depth here: wrong pictures from vdm at the
+            // other depths, but what this test checks (finite, bounded) must hold for any table.
+            testing::attach_every_small_baked_data(scene);
             for (const TechniqueInfo& t : shader_techniques()) {
                 for (const float pitch : {90.0f, 30.0f, 5.0f, 0.5f, -0.5f}) {
                     for (const float depth : {0.0f, 0.05f, 2.0f}) {

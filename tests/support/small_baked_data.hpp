@@ -6,23 +6,39 @@
 #include "core/data_kinds.hpp"
 #include "core/scene.hpp"
 #include "core/techniques.hpp"
+#include "support/small_distance.hpp"
 #include "support/small_vdm.hpp"
 
 namespace parallax::testing {
 
+// A small bake of `kind` for the scene's material and depth. A new DataKind must add its case
+// (-Werror=switch).
+inline void attach_small(DataKind kind, Scene& scene) {
+    switch (kind) {
+        case DataKind::vdm:
+            attach_small_vdm(scene);
+            break;
+        case DataKind::distance:
+            attach_small_distance(scene);
+            break;
+    }
+}
+
 // Attaches a small bake of each kind scene.description.technique reads (none for a technique
-// that reads the material only). A new DataKind must add its case (-Werror=switch).
+// that reads the material only).
 inline void attach_small_baked_data(Scene& scene) {
     const TechniqueInfo& technique = technique_info(scene.description.technique);
     for (const DataKindInfo& kind : all_data_kinds()) {
-        if (!technique.reads(kind.id)) {
-            continue;
+        if (technique.reads(kind.id)) {
+            attach_small(kind.id, scene);
         }
-        switch (kind.id) {
-            case DataKind::vdm:
-                attach_small_vdm(scene);
-                break;
-        }
+    }
+}
+
+// Every kind, for tests that render every technique from one scene.
+inline void attach_every_small_baked_data(Scene& scene) {
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        attach_small(kind.id, scene);
     }
 }
 

@@ -124,9 +124,10 @@ int fetch_bound(Technique t, const TechniqueParams& p) {
             return 1 + std::clamp(p.max_layers, lo, MAX_LAYERS) +
                    std::clamp(p.refinement_steps, 0, MAX_REFINEMENT_STEPS);
         }
-        case Technique::vdm:    // reads a table: tests/techniques/vdm_test.cpp
-        case Technique::truth:  // not shared code
-            break;              // never traced here
+        case Technique::vdm:           // reads a table: tests/techniques/vdm_test.cpp
+        case Technique::sphere_trace:  // reads a volume: tests/techniques/sphere_trace_test.cpp
+        case Technique::truth:         // not shared code
+            break;                     // never traced here
     }
     return 0;
 }

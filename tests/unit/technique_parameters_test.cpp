@@ -64,12 +64,13 @@ TEST(TechniqueParameters, RowsAreConsistent) {
 TEST(TechniqueParameters, ReadersAndAxesAreTheRegistryIds) {
     EXPECT_TRUE(reads(technique_parameter("depth_scale"), Technique::truth));  // everyone
     EXPECT_EQ(axis_readers(parameter_axis("layers"), ", ", " and "),
-              "steep, pom, relief and secant");
-    EXPECT_EQ(axis_readers(parameter_axis("refinements"), ", ", " and "), "relief and secant");
+              "steep, pom, relief, secant and sphere-trace");
+    EXPECT_EQ(axis_readers(parameter_axis("refinements"), ", ", " and "),
+              "relief, secant and sphere-trace");
     EXPECT_EQ(axis_readers(parameter_axis("iterations"), ", ", " and "), "parallax-slope");
     EXPECT_EQ(axis_range(parameter_axis("layers")), std::make_pair(1, shader::MAX_LAYERS));
     EXPECT_EQ(parameter_help(technique_parameter("min_layers")),
-              "steep, pom, relief, secant: layers looking straight down");
+              "steep, pom, relief, secant, sphere-trace: layers looking straight down");
     EXPECT_EQ(axis_help(parameter_axis("layers")), "Sets both --min-layers and --max-layers");
     SceneDescription s;
     set_axis_value(parameter_axis("layers"), s, 64);

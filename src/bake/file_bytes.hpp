@@ -1,5 +1,6 @@
-// Little-endian byte packing and the checksum (FNV-1a 64, core/hash.hpp) for the VDM table file
-// (vdm_file.cpp): explicit shifts, so the file is the same on every host whatever its byte order.
+// Little-endian byte packing and the checksum (FNV-1a 64, core/hash.hpp) for the baked-data files
+// (vdm_file.cpp, distance_file.cpp): explicit shifts, so a file is the same on every host whatever
+// its byte order.
 #pragma once
 
 #include <bit>
@@ -9,7 +10,7 @@
 
 #include "core/hash.hpp"
 
-namespace parallax::vdm_file_bytes {
+namespace parallax::file_bytes {
 
 class Writer {
   public:
@@ -56,4 +57,4 @@ class Reader {
     std::size_t offset_ = 0;
 };
 
-}  // namespace parallax::vdm_file_bytes
+}  // namespace parallax::file_bytes

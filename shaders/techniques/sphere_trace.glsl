@@ -1,0 +1,105 @@
+// `sphere-trace`: sphere tracing in a distance volume, Donnelly 2005 (GPU Gems 2, ch. 8; the
+// idea is Hart 1996's). The ray runs from the top of the shell at uv (t = 0, height 1) to its
+// bottom (t = 1, height 0): P(t) = (uv + t * offset, 1 - t), offset = full_depth_offset. The
+// volume gives, at any point, a distance d (uv units, heights scaled by depth_scale) within which
+// there is no surface, so the ray may advance by d: t += d / L, L = |(offset, depth_scale)| the
+// ray's length per unit of t (Donnelly's listing 8-2 steps the same way, in texture space).
+//
+// What keeps a step from jumping a feature: d is a lower bound everywhere, not only at voxels.
+// The baked voxel distance is exact to a hull that contains the bilinear solid
+// (bake/distance_bake.hpp), each stored code is rounded down, and sample_margin (half a voxel's
+// diagonal and the filter's rounding, bake/distance_textures.hpp) is subtracted from the
+// trilinear sample, which exceeds the distance by at most that between voxels. So a step of d
+// ends outside the solid, and a one-texel wall is never stepped over
+// (tests/techniques/sphere_trace_test.cpp checks both on random fields and on `grates`).
+//
+// Near the surface d shrinks to nothing (it is 0 on the hull, and negative within the margin of
+// it), and pure sphere tracing would crawl. So once the free distance is shorter than a layer of
+// steep's linear march (1/n of the ray, n = layer_count, the `layers` axis), the trace turns into
+// relief's march from there on: relief's samples t_k = k / n after the point reached, one height
+// fetch each, the first at or below the surface closing the bracket [t_(k-1), t_k], then N binary
+// steps that halve it (the answer is its end below the surface). Every sample relief would check
+// before that point lies on a stretch a sphere step proved empty, so relief's march would pass it
+// too: sphere-trace finds relief's bracket and returns relief's answer (up to float rounding),
+// with the volume's reads in place of relief's fetches over open space. It spends fewer fetches
+// wherever the ray crosses open space more than a layer at a time.
+// Up to n + 2 + N fetches: volume reads until the first short one (at most n, each step at least
+// a layer), then relief's samples after the point reached (from t = 0 when there was no step),
+// then N.
+
+// The volume's lower bound on the distance from (uv, height) to the surface of a shell of depth
+// `depth_scale`, in uv units (it may be negative near the surface). One fetch. A volume baked for
+// depth s0 measures heights scaled by s0; at depth s every segment is at least min(1, s / s0) times
+// as long as there (only the height axis is scaled), so the bound holds at any depth, exact at s0.
+float distance_bound(DistanceVolume volume, vec2 uv, float height, float depth_scale,
+                     INOUT(int) fetches) {
+    fetches += 1;
+    float slices = float(volume.params.slices);
+    float r = (clamp(height, 0.0f, 1.0f) * (slices - 1.0f) + 0.5f) / slices;
+    float stored = textureLod(volume.distance, vec3(uv, r), 0.0f).r;
+    float baked_depth = volume.params.depth_scale;
+    float scale = baked_depth > 0.0f ? min(1.0f, depth_scale / baked_depth) : 1.0f;
+    return (stored * volume.params.max_distance - volume.params.sample_margin) * scale;
+}
+
+TraceResult trace_sphere_trace(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                               TechniqueParams p) {
+    int fetches = 0;
+    vec3 v = safe_view(view_ts);
+    int n = layer_count(v, p);
+    vec2 offset = full_depth_offset(v, p.depth_scale);
+    // Kept above 0, so a flat shell (depth 0) steps to its bottom at once instead of dividing 0/0.
+    float length_per_t = max(length(vec3(offset, p.depth_scale)), 1e-12f);
+    float linear_step = 1.0f / float(n);
+    float t_above = 0.0f;  // the last point known to be above the surface
+    for (int i = 0; i < MAX_LAYERS; ++i) {
+        if (i >= n) {
+            break;
+        }
+        float free_t = distance_bound(baked.distance, uv + offset * t_above, 1.0f - t_above,
+                                      p.depth_scale, fetches) /
+                       length_per_t;
+        if (free_t < linear_step || t_above + free_t >= 1.0f) {
+            break;
+        }
+        t_above += free_t;
+    }
+    // Relief's samples from there: the first is k = floor(t_above n) + 1, or k = 0 when the
+    // volume gave no step at all (t_above = 0 is not known to be above: the ray may start inside,
+    // on top of a wall, where relief answers uv itself); a sample at t_above itself when rounding
+    // puts t_above n just below an integer is above, so it only costs a fetch. t = 1 (k = n) is at
+    // or below every height, so the march ends by k = n.
+    float t_below = 1.0f;
+    int k = t_above > 0.0f ? int(floor(t_above * float(n))) + 1 : 0;
+    for (int i = 0; i <= MAX_LAYERS; ++i) {
+        if (k > n) {
+            break;
+        }
+        float t = float(k) / float(n);
+        float d = height_at(material, uv + offset * t, p.height_lod, fetches);
+        if (1.0f - t <= d) {
+            t_below = t;
+            break;
+        }
+        k += 1;
+    }
+    if (k == 0) {
+        return trace_result(uv, 1.0f, fetches);  // at or below the surface where it enters
+    }
+    // The sample before: t_above itself, or a sample on a stretch stepped over as empty.
+    t_above = float(k - 1) / float(n);
+    int steps = clamp(p.refinement_steps, 0, MAX_REFINEMENT_STEPS);
+    for (int i = 0; i < MAX_REFINEMENT_STEPS; ++i) {
+        if (i >= steps) {
+            break;
+        }
+        float t = 0.5f * (t_above + t_below);
+        float d = height_at(material, uv + offset * t, p.height_lod, fetches);
+        if (1.0f - t <= d) {
+            t_below = t;
+        } else {
+            t_above = t;
+        }
+    }
+    return trace_result(uv + offset * t_below, 1.0f - t_below, fetches);
+}
