@@ -67,11 +67,13 @@ bool on_path(const std::string& program) {
 
 // The viewer under a fresh Xvfb server (-a: the first free display number, so tests can run in
 // parallel), drawing 5 frames into a kWidth x kHeight window and saving the last.
-CliResult view_under_xvfb(const std::filesystem::path& screenshot, const std::string& flags) {
-    return run_shell("xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(PARALLAX_CLI) +
-                     " view --frames 5 --window " + std::to_string(kWidth) + "x" +
-                     std::to_string(kHeight) + " --screenshot " + screenshot.string() + " " +
-                     flags);
+// `environment`: assignments put before the command, e.g. "XDG_CACHE_HOME=/tmp/c ".
+CliResult view_under_xvfb(const std::filesystem::path& screenshot, const std::string& flags,
+                          const std::string& environment = "") {
+    return run_shell(environment + "xvfb-run -a -s '-screen 0 1280x1024x24' " +
+                     std::string(PARALLAX_CLI) + " view --frames 5 --window " +
+                     std::to_string(kWidth) + "x" + std::to_string(kHeight) + " --screenshot " +
+                     screenshot.string() + " " + flags);
 }
 
 // A failure, not a skip: a machine that cannot run the viewer headless must say so.
@@ -128,6 +130,21 @@ TEST(View, ScreenshotUnderXvfbIsTheWindowAndShowsTheScene) {
     EXPECT_GT(double(scene) / pixels, kMinScene);
 }
 
+// The fraction of pixels below the panel whose colour differs by more than kMinChange.
+double changed_fraction(const ImageF& a, const ImageF& b) {
+    int changed = 0;
+    for (int y = kPanelRows; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            int most = 0;
+            for (int c = 0; c < 3; ++c) {
+                most = std::max(most, std::abs(code(a.at(x, y, c)) - code(b.at(x, y, c))));
+            }
+            changed += most > kMinChange;
+        }
+    }
+    return double(changed) / (a.width * (a.height - kPanelRows));
+}
+
 TEST(View, TechniqueChangesThePicture) {
     ASSERT_TRUE(xvfb_available());
     TempDir dir;
@@ -139,18 +156,23 @@ TEST(View, TechniqueChangesThePicture) {
     const ImageF b = load_image(dir / "none.png");
     ASSERT_EQ(a.width, b.width);
     ASSERT_EQ(a.height, b.height);
-    int changed = 0;
-    for (int y = kPanelRows; y < a.height; ++y) {
-        for (int x = 0; x < a.width; ++x) {
-            int most = 0;
-            for (int c = 0; c < 3; ++c) {
-                most = std::max(most, std::abs(code(a.at(x, y, c)) - code(b.at(x, y, c))));
-            }
-            changed += most > kMinChange;
-        }
-    }
-    const double fraction = double(changed) / (a.width * (a.height - kPanelRows));
-    EXPECT_GT(fraction, kMinChanged);
+    EXPECT_GT(changed_fraction(a, b), kMinChanged);
+}
+
+// sphere-trace reads a distance volume, which the viewer bakes (about a second) into an empty
+// cache; its picture is relief's (the same answer) and not the flat one of `none`.
+TEST(View, BakesTheDistanceVolumeForSphereTrace) {
+    ASSERT_TRUE(xvfb_available());
+    TempDir dir;
+    const std::string cache = "XDG_CACHE_HOME=" + (dir / "cache").string() + " ";
+    const CliResult sphere = view_under_xvfb(dir / "sphere.png", "--technique sphere-trace", cache);
+    ASSERT_EQ(sphere.exit_code, 0) << sphere.err;
+    EXPECT_NE(sphere.err.find("baking distance volume"), std::string::npos) << sphere.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "cache" / "parallax" / "distance"));
+    const CliResult none = view_under_xvfb(dir / "none.png", "--technique none");
+    ASSERT_EQ(none.exit_code, 0) << none.err;
+    EXPECT_GT(changed_fraction(load_image(dir / "sphere.png"), load_image(dir / "none.png")),
+              kMinChanged);
 }
 
 TEST(View, WithoutADisplayFailsInOneLineNamingIt) {
@@ -171,6 +193,11 @@ TEST(View, RejectsTruthAndBadScreenshotPaths) {
     const CliResult truth = run_shell(cli + "--technique truth");
     EXPECT_NE(truth.exit_code, 0);
     EXPECT_NE(truth.err.find("--technique"), std::string::npos) << truth.err;
+    // vdm's table takes tens of seconds to bake: refused, naming the flag and what to use.
+    const CliResult vdm = run_shell(cli + "--technique vdm");
+    EXPECT_NE(vdm.exit_code, 0);
+    EXPECT_NE(vdm.err.find("--technique"), std::string::npos) << vdm.err;
+    EXPECT_NE(vdm.err.find("parallax render --technique vdm"), std::string::npos) << vdm.err;
     const CliResult extension = run_shell(cli + "--screenshot " + (dir / "shot.jpg").string());
     EXPECT_NE(extension.exit_code, 0);
     EXPECT_NE(extension.err.find("--screenshot"), std::string::npos) << extension.err;
