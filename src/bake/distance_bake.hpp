@@ -53,11 +53,15 @@ struct DistanceVolume {
     std::vector<std::uint8_t> codes;  // [(k * height + y) * width + x]
 };
 
+// The most voxels a volume may have: 2^28 (268 M), which the CPU renderer holds as 4.3 GB (16
+// bytes per voxel; the GPU and the file hold one byte). A 4096² material with 16 slices.
+inline constexpr std::uint64_t kMaxDistanceVoxels = std::uint64_t(1) << 28;
+
 // H(q): each texel's largest height over its 3 x 3 neighbourhood, wrapped (row-major, level 0).
 std::vector<float> hull_heights(const TextureLevel& heights);
 
-// Throws parallax::Error when slices is outside [2, 256] or depth_scale is negative or not
-// finite.
+// Throws parallax::Error when slices is outside [2, 256], the volume would have more than
+// kMaxDistanceVoxels, or depth_scale is negative or not finite.
 DistanceVolumeFloat bake_distance_volume_float(const Texture2D& material, float depth_scale,
                                                const DistanceBakeOptions& options);
 

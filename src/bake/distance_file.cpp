@@ -131,6 +131,10 @@ DistanceFile read_distance_file(const std::filesystem::path& path,
                          "finite scales, a positive max distance)",
                          v.width, v.height, v.slices, v.depth_scale, v.max_distance, kMaxSide));
     }
+    if (voxel_count(v.width, v.height, v.slices) > kMaxDistanceVoxels) {
+        fail(path, fmt::format("has {} x {} x {} voxels, more than this build reads ({} M)",
+                               v.width, v.height, v.slices, kMaxDistanceVoxels >> 20));
+    }
     if (expected_material_hash && *expected_material_hash != file.material_hash) {
         fail(path, fmt::format("was baked from material {:016x}, the scene's material is {:016x}",
                                file.material_hash, *expected_material_hash));

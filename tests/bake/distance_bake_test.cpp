@@ -255,6 +255,10 @@ TEST(DistanceBake, RefusesBadOptions) {
     EXPECT_THROW(bake_distance_volume_float(material, -0.1f, options), Error);
     EXPECT_THROW(bake_distance_volume_float(material, NAN, options), Error);
     EXPECT_NO_THROW(bake_distance_volume_float(material, 0.0f, options));
+    // One voxel over kMaxDistanceVoxels (2^28 = 1024 x 1024 x 256): refused before any work.
+    options.slices = 256;
+    EXPECT_THROW(bake_distance_volume_float(make_texture(ImageF(1025, 1024, 4)), 0.05f, options),
+                 Error);
 }
 
 // The bilinear height at uv, level 0, as the techniques' fetches read it.
