@@ -297,7 +297,7 @@ Action add_compare_command(CLI::App& app) {
                     result.total_seconds);
         for (std::size_t i = 0; i < std::min<std::size_t>(3, summary.size()); ++i) {
             const VariantSummary& v = summary[i];
-            std::printf("  %zu. %-32s %8.3f texels  %7.1f fetches/pixel\n", i + 1,
+            std::printf("  %zu. %-36s %8.3f texels  %7.1f fetches/pixel\n", i + 1,
                         variant_name(v.technique, v.parameter).c_str(), v.uv_mean, v.mean_fetches);
         }
         std::printf("wrote %s\n",

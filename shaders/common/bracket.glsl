@@ -1,4 +1,4 @@
-// The linear search that relief and secant refine: steep's march (docs/techniques/steep.md)
+// The linear search of steep, pom, relief and secant: steep's march (docs/techniques/steep.md)
 // through n layers of height 1/n, the ray moving step_uv per layer, stopping at the first
 // sample at or below the surface. Returns true when it bracketed a crossing: then the sample
 // before the last was above the field by `above` = layer - D > 0 and the last one

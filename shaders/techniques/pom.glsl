@@ -2,6 +2,8 @@
 // by view angle), then the last segment is intersected with the height profile taken as linear
 // between the samples above and below the ray: with a = layer - D before the crossing (> 0) and
 // b = layer - D after it (<= 0), the crossing lies a / (a - b) of the way along the step.
+// The march is common/bracket.glsl's march_to_bracket; a march that brackets nothing returns
+// its last sample, as steep does.
 // Up to n + 1 fetches.
 TraceResult trace_pom(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                       TechniqueParams p) {
@@ -10,24 +12,15 @@ TraceResult trace_pom(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts
     int n = layer_count(v, p);
     vec2 step_uv = full_depth_offset(v, p.depth_scale) / float(n);
     float step_height = 1.0f / float(n);
-    vec2 uv_i = uv;
-    float layer = 1.0f;
-    float d = height_at(material, uv_i, p.height_lod, fetches);
-    float above = layer - d;  // ray height over the field at the previous sample
-    for (int i = 0; i < MAX_LAYERS; ++i) {
-        if (i >= n || layer <= d) {
-            break;
-        }
-        above = layer - d;
-        uv_i += step_uv;
-        layer -= step_height;
-        d = height_at(material, uv_i, p.height_lod, fetches);
-    }
-    float below = layer - d;
-    if (above > 0.0f && below <= 0.0f) {
+    vec2 uv_below;
+    float layer_below;
+    float above;  // ray height over the field at the sample before the crossing
+    float below;  // and at the sample after it
+    if (march_to_bracket(material, uv, step_uv, step_height, n, p.height_lod, uv_below,
+                         layer_below, above, below, fetches)) {
         float back = below / (above - below);  // fraction of a step to go back, in [-1, 0]
-        uv_i += step_uv * back;
-        return trace_result(uv_i, layer + step_height * (-back), fetches);
+        return trace_result(uv_below + step_uv * back, layer_below + step_height * (-back),
+                            fetches);
     }
-    return trace_result(uv_i, max(layer, 0.0f), fetches);
+    return trace_result(uv_below, max(layer_below, 0.0f), fetches);
 }

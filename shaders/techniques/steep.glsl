@@ -3,6 +3,7 @@
 // at or below the surface (layer height <= D). The answer is that sample: exact to within one
 // layer. The search always ends: at the bottom layer (height 0) every D >= 0 stops it. The
 // seen point is the sample on the ray: its height is the layer's, not D there.
+// The march is common/bracket.glsl's march_to_bracket, shared with pom, relief and secant.
 // Up to n + 1 fetches.
 TraceResult trace_steep(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                       TechniqueParams p) {
@@ -11,16 +12,11 @@ TraceResult trace_steep(sampler2D material, BakedData baked, vec2 uv, vec3 view_
     int n = layer_count(v, p);
     vec2 step_uv = full_depth_offset(v, p.depth_scale) / float(n);
     float step_height = 1.0f / float(n);
-    vec2 uv_i = uv;
-    float layer = 1.0f;
-    float d = height_at(material, uv_i, p.height_lod, fetches);
-    for (int i = 0; i < MAX_LAYERS; ++i) {
-        if (i >= n || layer <= d) {
-            break;
-        }
-        uv_i += step_uv;
-        layer -= step_height;
-        d = height_at(material, uv_i, p.height_lod, fetches);
-    }
-    return trace_result(uv_i, max(layer, 0.0f), fetches);
+    vec2 uv_below;
+    float layer_below;
+    float above;
+    float below;
+    march_to_bracket(material, uv, step_uv, step_height, n, p.height_lod, uv_below, layer_below,
+                     above, below, fetches);
+    return trace_result(uv_below, max(layer_below, 0.0f), fetches);
 }
