@@ -29,15 +29,28 @@ std::string readers_of(DataKind k) {
     return names;
 }
 
-// The --shadows methods: every registry row's own ("vdm", "rays").
+// The --shadows methods: every registry row's own ("march", "vdm", "rays"), each once, in
+// registry order.
 std::vector<std::string> shadow_methods() {
     std::vector<std::string> methods;
     for (const TechniqueInfo& t : all_techniques()) {
-        if (t.shadow_method != nullptr) {
+        if (t.shadow_method != nullptr &&
+            std::find(methods.begin(), methods.end(), t.shadow_method) == methods.end()) {
             methods.push_back(t.shadow_method);
         }
     }
     return methods;
+}
+
+// The techniques whose own method `method` is: "steep, pom, relief".
+std::string owners_of(const std::string& method) {
+    std::string owners;
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (t.shadow_method != nullptr && method == t.shadow_method) {
+            owners += (owners.empty() ? "" : ", ") + std::string(t.name);
+        }
+    }
+    return owners;
 }
 
 std::string builtin_material_list() {
@@ -119,11 +132,8 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
                            height_lod_names())
             ->capture_default_str());
     std::string methods;
-    for (const TechniqueInfo& t : all_techniques()) {
-        if (t.shadow_method != nullptr) {
-            methods +=
-                std::string(methods.empty() ? "" : ", ") + t.shadow_method + " (" + t.name + "'s)";
-        }
+    for (const std::string& method : shadow_methods()) {
+        methods += (methods.empty() ? "" : "; ") + method + " (" + owners_of(method) + ")";
     }
     add(app.add_option("--shadows", shadows,
                        "Self-shadowing in the colour by the technique's own method: " + methods +
@@ -186,14 +196,8 @@ void check_used(const SceneDescription& s, const SceneOrigin& origin,
             return method && shadow_method == method;
         };
         if (!any_of(rendered, owns)) {
-            std::string owners;
-            for (const TechniqueInfo& t : all_techniques()) {
-                if (owns(t.id)) {
-                    owners += (owners.empty() ? "" : ", ") + std::string(t.name);
-                }
-            }
-            throw Error("--shadows " + shadow_method + " is the self-shadowing of technique " +
-                        owners + ", not of " + names_of(rendered));
+            throw Error("--shadows " + shadow_method + " is the self-shadowing of " +
+                        owners_of(shadow_method) + ", not of " + names_of(rendered));
         }
     }
     if (s.shadows &&

@@ -28,6 +28,10 @@ float normal_curvature(vec3 shape_ts, vec2 w);
 bool vdm_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
                    TechniqueParams p, INOUT(int) fetches);
 
+// shaders/common/light_march.glsl: the search techniques' shadow test.
+bool height_march_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
+                            TechniqueParams p, INOUT(int) fetches);
+
 // shaders/techniques/sphere_trace.glsl: the volume's lower bound on the distance to the surface.
 float distance_bound(DistanceVolume volume, vec2 uv, float height, float depth_scale,
                      INOUT(int) fetches);

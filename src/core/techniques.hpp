@@ -60,8 +60,9 @@ struct TechniqueInfo {
     DataKinds baked_data;        // the baked data kinds it reads besides the material, which
                                  // callers must put in the scene (0: the material only)
     HeightSearch height_search;  // how its height fetches (at height_lod) walk the ray
-    // Its own self-shadowing (--shadows METHOD): "vdm" (the table test), "rays" (truth's
-    // shadow rays); nullptr: it has none, so a scene with shadows is refused.
+    // Its own self-shadowing (--shadows METHOD): "march" (the search techniques' light ray
+    // marched through the height field), "vdm" (the table test), "rays" (truth's shadow rays);
+    // nullptr: it has none, so a scene with shadows is refused. Rows may share a method.
     const char* shadow_method;
     const char* glsl_shadow_function;  // the shared shadow method, e.g. "vdm_in_shadow"; nullptr:
                                        // none in shared code (no_self_shadow runs)

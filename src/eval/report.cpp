@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -337,8 +338,12 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
         }
         std::ostringstream h;
         const std::string size = fmt::format("width=\"{}\" height=\"{}\"", spec.width, spec.height);
+        // Per view, the technique's first variant without its shadows (vdm's only one; pom's
+        // first layer count) beside the shadows variant.
+        std::set<std::string> shown;
         for (const SweepRow& r : rows) {
-            if (r.technique != t.name || !r.parameter.empty() || r.elevation != elevation) {
+            if (r.technique != t.name || r.parameter == "shadows" || r.elevation != elevation ||
+                !shown.insert(view_name(r)).second) {
                 continue;
             }
             const SweepRow* shadowed = find(r, t.name, "shadows");
@@ -384,7 +389,7 @@ std::string own_shadows_links(const std::vector<SweepRow>& rows) {
     std::string links;
     for (const TechniqueInfo& t : all_techniques()) {
         if (t.shadow != nullptr && std::any_of(rows.begin(), rows.end(), [&](const SweepRow& r) {
-                return r.technique == t.name;
+                return r.technique == t.name && r.parameter != "shadows";
             })) {
             links += fmt::format("<a href=\"#own-shadows-{0}\">{0} figure</a>", t.name);
         }

@@ -110,11 +110,11 @@ TEST_F(SceneValidation, FlagsWithoutEffectAreErrors) {
     refuse_render("--technique pom --vdm-table " + (dir / "t.vdm").string(),
                   {"--vdm-table", "pom"});
     refuse_render("--aov " + (dir / "a.exr").string() + " --no-aov", {"--no-aov", "--aov"});
-    refuse_render("--technique pom --shadows", {"--shadows", "pom"});
-    refuse_scene(R"({"technique":"pom","shadows":true})", {"'shadows'", "pom"});
+    refuse_render("--technique parallax --shadows", {"--shadows", "parallax"});
+    refuse_scene(R"({"technique":"parallax","shadows":true})", {"'shadows'", "parallax"});
     const std::string gallery_dir = " --size 32x16 --out-dir " + (dir / "g").string();
     refuse("gallery", "--techniques pom,pom" + gallery_dir, {"--techniques", "'pom'", "twice"});
-    refuse("gallery", "--techniques pom,steep --shadows" + gallery_dir, {"--shadows"});
+    refuse("gallery", "--techniques parallax,bump --shadows" + gallery_dir, {"--shadows"});
     refuse("bench", "--backend cpu --frames 1 --techniques none,none --sizes 32x16",
            {"--techniques", "twice"});
     refuse("bench", "--backend cpu --frames 1 --techniques none --sizes 32x16,32x16",

@@ -25,14 +25,19 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "parallax-slope iterations=4",
                                                "steep layers=8",
                                                "steep layers=32",
+                                               "steep shadows",
                                                "pom layers=8",
                                                "pom layers=32",
+                                               "pom shadows",
                                                "relief layers=8 refinements=5",
                                                "relief layers=32 refinements=5",
+                                               "relief shadows",
                                                "secant layers=8 refinements=5",
                                                "secant layers=32 refinements=5",
+                                               "secant shadows",
                                                "sphere-trace layers=8 refinements=5",
                                                "sphere-trace layers=32 refinements=5",
+                                               "sphere-trace shadows",
                                                "vdm",
                                                "vdm shadows"};
     EXPECT_EQ(names, expected);
@@ -49,8 +54,9 @@ TEST(SweepAxes, HeightLodPoliciesJoinTheAxisValue) {
     for (const SweepVariant& v : sweep_variants(s)) {
         parameters.push_back(v.parameter);
     }
+    // pom's own shadow test is one more variant, at the first policy.
     EXPECT_EQ(parameters, (std::vector<std::string>{"layers=16 lod=level0", "layers=16 lod=step",
-                                                    "lod=level0", "lod=step"}));
+                                                    "shadows", "lod=level0", "lod=step"}));
 }
 
 TEST(SweepAxes, ErrorsNameTheFlag) {

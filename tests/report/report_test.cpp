@@ -100,7 +100,8 @@ CliResult* CompareReport::result_ = nullptr;
 
 TEST_F(CompareReport, CsvHasHeaderAndOneRowPerFrame) {
     const std::vector<std::string> lines = lines_of(read_text(out() / "results.csv"));
-    ASSERT_EQ(lines.size(), 3u) << "expected a header and rows for none and pom layers=8";
+    ASSERT_EQ(lines.size(), 4u)
+        << "expected a header and rows for none, pom layers=8 and pom shadows";
     EXPECT_EQ(
         lines[0].rfind(
             "material,mesh,elevation,technique,parameter,height_lod,compared_pixels,uv_mean,", 0),
@@ -117,6 +118,8 @@ TEST_F(CompareReport, CsvHasHeaderAndOneRowPerFrame) {
     EXPECT_TRUE(ends_with(lines[0], ",heatmap_image,truth_spp")) << lines[0];
     EXPECT_TRUE(ends_with(lines[1], ".png,2")) << lines[1];
     EXPECT_TRUE(ends_with(lines[2], ".png,2")) << lines[2];
+    // pom's own shadow test (march), against the truth with shadow rays.
+    EXPECT_EQ(lines[3].rfind("bricks,plane,30,pom,shadows,level0,", 0), 0u) << lines[3];
 }
 
 // Shimmer per animation, in animations.csv and results.json: the truth's is 0 by definition,
@@ -159,7 +162,7 @@ TEST_F(CompareReport, JsonHoldsSpecRowsAndExistingFiles) {
     EXPECT_EQ(json["generator"], "parallax compare");
     EXPECT_EQ(json["spec"]["techniques"], nlohmann::json({"none", "pom"}));
     EXPECT_EQ(json["spec"]["size"], nlohmann::json({64, 36}));
-    ASSERT_EQ(json["rows"].size(), 2u);
+    ASSERT_EQ(json["rows"].size(), 3u);
     for (const auto& row : json["rows"]) {
         EXPECT_GT(row["metrics"]["compared_pixels"].get<int>(), 0) << row.dump();
         for (const auto& [role, file] : row["images"].items()) {
@@ -170,7 +173,7 @@ TEST_F(CompareReport, JsonHoldsSpecRowsAndExistingFiles) {
     }
     // pom moves texels towards the truth; plain texturing cannot, so it must not win.
     const auto& summary = json["summary"];
-    ASSERT_EQ(summary.size(), 2u);
+    ASSERT_EQ(summary.size(), 3u);
     EXPECT_EQ(summary[0]["technique"], "pom") << summary.dump(2);
     ASSERT_EQ(json["animations"].size(), 3u) << "truth, none, pom";
     for (const auto& a : json["animations"]) {
@@ -191,13 +194,14 @@ TEST(CompareHeightLods, EachSearchVariantRunsOncePerPolicy) {
                                                               {"--animation-frames", "0"}}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::vector<std::string> lines = lines_of(read_text(dir / "cmp" / "results.csv"));
-    ASSERT_EQ(lines.size(), 4u) << "a header, bump once, pom once per policy";
+    ASSERT_EQ(lines.size(), 5u) << "a header, bump once, pom once per policy, pom's shadows";
     EXPECT_EQ(lines[1].rfind("bricks,plane,30,bump,,,", 0), 0u) << lines[1];
     EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8 lod=level0,level0,", 0), 0u) << lines[2];
     EXPECT_EQ(lines[3].rfind("bricks,plane,30,pom,layers=8 lod=step,step,", 0), 0u) << lines[3];
+    EXPECT_EQ(lines[4].rfind("bricks,plane,30,pom,shadows,", 0), 0u) << lines[4];
     const nlohmann::json json = nlohmann::json::parse(read_text(dir / "cmp" / "results.json"));
     EXPECT_EQ(json["spec"]["height_lods"], nlohmann::json({"level0", "step"}));
-    ASSERT_EQ(json["rows"].size(), 3u);
+    ASSERT_EQ(json["rows"].size(), 4u);
     EXPECT_EQ(json["rows"][2]["height_lod"], "step");
     EXPECT_TRUE(
         fs::exists(dir / "cmp" / json["rows"][2]["images"]["technique"].get<std::string>()));
@@ -235,7 +239,7 @@ TEST_F(CompareReport, HasFrontierPlotAndLegend) {
          at = svg.find("<circle", at + 1)) {
         ++markers;
     }
-    EXPECT_EQ(markers, 2u) << "one marker per variant";
+    EXPECT_EQ(markers, 3u) << "one marker per variant";
     EXPECT_NE(html.find("class=\"legend\""), std::string::npos) << "no colour scale legend";
 }
 

@@ -113,7 +113,8 @@ TEST(SceneValidation, HeightWithoutAlbedoAndTiling) {
 TEST(SceneValidation, WithTechniqueKeepsShadowsOnlyWhereTheyHaveAMethod) {
     SceneDescription s;
     s.shadows = true;
-    EXPECT_FALSE(with_technique(s, Technique::pom).shadows);
+    EXPECT_FALSE(with_technique(s, Technique::parallax).shadows);
+    EXPECT_TRUE(with_technique(s, Technique::pom).shadows);
     EXPECT_TRUE(with_technique(s, Technique::truth).shadows);
     EXPECT_TRUE(with_technique(s, Technique::vdm).shadows);
 }
