@@ -103,3 +103,57 @@ TraceResult trace_sphere_trace(sampler2D material, BakedData baked, vec2 uv, vec
     }
     return trace_result(uv + offset * t_below, 1.0f - t_below, fetches);
 }
+
+// sphere-trace's self-shadowing: the search techniques' light march (common/light_march.glsl)
+// with the volume's free distance skipping samples. The march's samples are
+// uv_k = uv + k (1 - h)/m * L, height_k = h + k (1 - h)/m, k = 1 .. m - 1. Where the volume is
+// read at sample k, a free distance f > 0 means the sample and every one within f along the ray
+// lie outside the solid, so they need no fetch: the march goes on floor(f / |step|) + 1 samples
+// later. Elsewhere the height is fetched as the march does. The decision is the march's (no
+// sample passed over could have been inside), with volume reads in place of height fetches over
+// open space. The volume is read only where it may pay: after a step it gave, or after a height
+// fetch found the ray more than a step and the volume's margin above the field (f is at most
+// that clearance, the distance to the surface point straight below, less the margin). The light
+// ray leaves the surface where the volume gives nothing, so it starts with height fetches.
+// Up to 2 (MAX_LAYERS - 1) fetches.
+bool sphere_trace_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
+                            TechniqueParams p, INOUT(int) fetches) {
+    if (light_ts.z <= 0.0f) {
+        return true;
+    }
+    vec3 l = safe_view(light_ts);
+    float above = hit.height < 1.0f ? 1.0f - max(hit.height, 0.0f) : 0.0f;
+    int n = layer_count(l, p);
+    int steps = int(ceil(above * float(n)));
+    vec2 step_uv = -full_depth_offset(l, p.depth_scale) * (above / float(max(steps, 1)));
+    float step_height = above / float(max(steps, 1));
+    // One step's length in the volume's metric (uv units, heights scaled by the depth), kept
+    // above 0 so that a flat shell divides by something.
+    float step_length = max(length(vec3(step_uv, step_height * p.depth_scale)), 1e-12f);
+    bool read_volume = false;
+    int k = 1;
+    for (int i = 0; i < MAX_LAYERS; ++i) {
+        if (k >= steps) {
+            break;
+        }
+        vec2 uv_k = hit.uv + step_uv * float(k);
+        float height_k = hit.height + step_height * float(k);
+        if (read_volume) {
+            float free = distance_bound(baked.distance, uv_k, height_k, p.depth_scale, fetches);
+            if (free > 0.0f) {
+                int passed = int(min(floor(free / step_length), float(MAX_LAYERS)));
+                read_volume = passed > 0;
+                k += 1 + passed;
+                continue;
+            }
+        }
+        float d = height_at(material, uv_k, p.height_lod, fetches);
+        if (d > height_k) {
+            return true;
+        }
+        read_volume = (height_k - d) * p.depth_scale >=
+                      step_length + baked.distance.params.sample_margin;
+        k += 1;
+    }
+    return false;
+}

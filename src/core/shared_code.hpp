@@ -35,6 +35,8 @@ bool height_march_in_shadow(sampler2D material, BakedData baked, TraceResult hit
 // shaders/techniques/sphere_trace.glsl: the volume's lower bound on the distance to the surface.
 float distance_bound(DistanceVolume volume, vec2 uv, float height, float depth_scale,
                      INOUT(int) fetches);
+bool sphere_trace_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
+                            TechniqueParams p, INOUT(int) fetches);
 
 // shaders/common/footprint.glsl.
 float footprint_lod(vec2 texture_size, vec2 duv_dx, vec2 duv_dy);

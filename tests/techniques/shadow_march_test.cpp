@@ -64,13 +64,14 @@ TEST(ShadowMarch, FlatFieldsAreLitAndLightsBelowTheHorizonShadow) {
         const Texture2D flat = field([&](int, int) { return c; });
         for (double e : {90.0, 45.0, 10.0, 2.0}) {
             for (double a : {0.0, 100.0, 250.0}) {
-                EXPECT_FALSE(in_shadow(flat, vec2(0.3f, 0.6f), c, light_from(e, a),
-                                       params(0.05f, 32)))
+                EXPECT_FALSE(
+                    in_shadow(flat, vec2(0.3f, 0.6f), c, light_from(e, a), params(0.05f, 32)))
                     << c << " " << e;
             }
         }
         EXPECT_TRUE(in_shadow(flat, vec2(0.3f, 0.6f), c, vec3(1, 0, 0), params(0.05f, 32)));
-        EXPECT_TRUE(in_shadow(flat, vec2(0.3f, 0.6f), c, light_from(-20.0, 0.0), params(0.05f, 32)));
+        EXPECT_TRUE(
+            in_shadow(flat, vec2(0.3f, 0.6f), c, light_from(-20.0, 0.0), params(0.05f, 32)));
     }
 }
 
@@ -101,8 +102,8 @@ TEST(ShadowMarch, AWallShadowsTheFloorUpToItsShadowLength) {
             shadowed_cases += expected;
         }
         // The light behind the point (away from the wall): nothing blocks it.
-        EXPECT_FALSE(in_shadow(wall, vec2(60.5f / kSize, 0.5f), 0.0f, light_from(e, 180.0),
-                               params(s, 256)));
+        EXPECT_FALSE(
+            in_shadow(wall, vec2(60.5f / kSize, 0.5f), 0.0f, light_from(e, 180.0), params(s, 256)));
     }
     EXPECT_GT(shadowed_cases, 20);
     EXPECT_GT(checked - shadowed_cases, 20);
@@ -134,8 +135,8 @@ TEST(ShadowMarch, EveryInputIsBounded) {
     // The bound is reached: a point on a flat floor under a light straight up marches every layer.
     const Texture2D floor = field([](int, int) { return 0.0f; });
     int fetches = 0;
-    EXPECT_FALSE(in_shadow(floor, vec2(0.4f, 0.7f), 0.0f, vec3(0, 0, 1), params(0.05f, 100000),
-                           &fetches));
+    EXPECT_FALSE(
+        in_shadow(floor, vec2(0.4f, 0.7f), 0.0f, vec3(0, 0, 1), params(0.05f, 100000), &fetches));
     most = std::max(most, fetches);
     EXPECT_EQ(most, MAX_LAYERS - 1);
 }

@@ -274,6 +274,58 @@ TEST(SphereTrace, ReturnsReliefsAnswerWithFewerFetches) {
     }
 }
 
+// sphere-trace's shadow test passes over only samples the volume proves outside the solid, so
+// it decides as the shared light march does, for every point and light, and spends at most a
+// volume read and a height fetch per sample. Whether it spends fewer fetches depends on the
+// material's open space (docs/techniques/sphere-trace.md measures it); printed here.
+TEST(SphereTrace, ShadowsAsTheLightMarchDoes) {
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const int size = 64;
+    std::vector<float> heights(size * size);
+    for (float& h : heights) {
+        h = unit(rng) < 0.06f ? 1.0f : 0.1f * unit(rng);
+    }
+    const Texture2D posts =
+        height_texture(size, [&](int x, int y) { return heights[std::size_t(y * size + x)]; });
+    const Texture2D noise = height_texture(size, [&](int, int) { return 0.6f * unit(rng); });
+    for (const auto& [field, name] : {std::pair{&posts, "posts"}, std::pair{&noise, "noise"}}) {
+        const float s = 0.1f;
+        const Volume volume(*field, s, 32);
+        int points = 0, differ = 0, shadowed = 0, over = 0;
+        double sphere_fetches = 0.0, march_fetches = 0.0;
+        for (int i = 0; i < 4000; ++i) {
+            const vec2 uv(unit(rng), unit(rng));
+            TraceResult hit;
+            hit.uv = uv;
+            // On the surface, as a trace leaves it.
+            hit.height = textureLod(sampler2D{field}, uv, 0.0f).a;
+            hit.fetches = 0;
+            hit.hit = true;
+            const vec3 light = view_from_angles(5.0 + 80.0 * unit(rng), 360.0 * unit(rng));
+            const TechniqueParams p = params(s, 64, 5);
+            int fs = 0, fm = 0;
+            const bool a =
+                sphere_trace_in_shadow(sampler2D{field}, volume.baked, hit, light, p, fs);
+            const bool b =
+                height_march_in_shadow(sampler2D{field}, volume.baked, hit, light, p, fm);
+            ++points;
+            differ += a != b;
+            shadowed += b;
+            over += fs > 2 * std::max(fm, 0) + 2;
+            sphere_fetches += fs;
+            march_fetches += fm;
+        }
+        std::printf(
+            "%s: %d points, %d shadowed, %d decided differently; mean fetches %.1f vs "
+            "the march's %.1f\n",
+            name, points, shadowed, differ, sphere_fetches / points, march_fetches / points);
+        EXPECT_EQ(differ, 0) << name;
+        EXPECT_GT(shadowed, points / 20) << name;
+        EXPECT_EQ(over, 0) << name;
+    }
+}
+
 // As tests/techniques/robustness_test.cpp does for the material-only techniques: grazing,
 // edge-on and back-facing views, depths 0 to 10 (each with its own bake), lods from -5 to NaN,
 // layer and refinement requests out of range. Fetches: volume reads until the first short one,
