@@ -11,18 +11,27 @@
 // has it. Samples k = 1 .. m - 1 (k = m is the top, where no height reaches above the ray). A
 // light below the tangent plane (l.z <= 0) shadows, as vdm's test has it.
 // Up to MAX_LAYERS - 1 fetches (m - 1 <= n - 1).
+
+// The light ray's samples for a point at `height` and a light l above the tangent plane: returns
+// m, and the step of uv and of height between samples (shared with sphere-trace's shadow test).
+int light_march_steps(float height, vec3 l, TechniqueParams p, OUT(vec2) step_uv,
+                      OUT(float) step_height) {
+    // The shell above the point; none for a height at or above the top, or NaN.
+    float above = height < 1.0f ? 1.0f - max(height, 0.0f) : 0.0f;
+    int steps = int(ceil(above * float(layer_count(l, p))));
+    step_height = above / float(max(steps, 1));
+    step_uv = -full_depth_offset(l, p.depth_scale) * step_height;
+    return steps;
+}
+
 bool height_march_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
                             TechniqueParams p, INOUT(int) fetches) {
     if (light_ts.z <= 0.0f) {
         return true;
     }
-    vec3 l = safe_view(light_ts);
-    // The shell above the point; none for a height at or above the top, or NaN.
-    float above = hit.height < 1.0f ? 1.0f - max(hit.height, 0.0f) : 0.0f;
-    int n = layer_count(l, p);
-    int steps = int(ceil(above * float(n)));
-    vec2 step_uv = -full_depth_offset(l, p.depth_scale) * (above / float(max(steps, 1)));
-    float step_height = above / float(max(steps, 1));
+    vec2 step_uv;
+    float step_height;
+    int steps = light_march_steps(hit.height, safe_view(light_ts), p, step_uv, step_height);
     for (int k = 1; k < MAX_LAYERS; ++k) {
         if (k >= steps) {
             break;

@@ -121,12 +121,9 @@ bool sphere_trace_in_shadow(sampler2D material, BakedData baked, TraceResult hit
     if (light_ts.z <= 0.0f) {
         return true;
     }
-    vec3 l = safe_view(light_ts);
-    float above = hit.height < 1.0f ? 1.0f - max(hit.height, 0.0f) : 0.0f;
-    int n = layer_count(l, p);
-    int steps = int(ceil(above * float(n)));
-    vec2 step_uv = -full_depth_offset(l, p.depth_scale) * (above / float(max(steps, 1)));
-    float step_height = above / float(max(steps, 1));
+    vec2 step_uv;
+    float step_height;
+    int steps = light_march_steps(hit.height, safe_view(light_ts), p, step_uv, step_height);
     // One step's length in the volume's metric (uv units, heights scaled by the depth), kept
     // above 0 so that a flat shell divides by something.
     float step_length = max(length(vec3(step_uv, step_height * p.depth_scale)), 1e-12f);

@@ -1,6 +1,5 @@
 #include "bake/distance_source.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -21,15 +20,12 @@ DistanceVolume bake_scene_distance(const Scene& scene, const DistanceBakeOptions
         log);
     DistanceBakeOptions with_progress = options;
     with_progress.progress = [&](double fraction) { progress.update(fraction); };
-    const auto start = std::chrono::steady_clock::now();
     DistanceVolume volume =
         bake_distance_volume(scene.texture, scene.description.depth_scale, with_progress);
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    progress.finish(fmt::format("{:.2f} MB", double(volume.codes.size()) / 1e6));
     if (seconds != nullptr) {
-        *seconds = elapsed;
+        *seconds = progress.seconds();
     }
+    progress.finish(fmt::format("{:.2f} MB", double(volume.codes.size()) / 1e6));
     return volume;
 }
 

@@ -14,6 +14,7 @@
 #include "bake/distance_file.hpp"
 #include "core/error.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_file.hpp"
 
 namespace parallax {
 namespace {
@@ -33,16 +34,6 @@ DistanceVolume small_volume() {
     return v;
 }
 
-std::vector<char> bytes_of(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_bytes(const std::filesystem::path& path, const std::vector<char>& bytes) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-}
-
 void expect_read_error(const std::filesystem::path& path, const std::string& part,
                        std::optional<std::uint64_t> hash = std::nullopt) {
     try {
@@ -59,7 +50,7 @@ TEST(DistanceFile, RoundTripIsExact) {
     testing::TempDir dir;
     const DistanceVolume v = small_volume();
     write_distance_file(dir / "v.pxdist", v, kHash);
-    EXPECT_EQ(bytes_of(dir / "v.pxdist").size(), 56u + v.codes.size());
+    EXPECT_EQ(testing::read_text(dir / "v.pxdist").size(), 56u + v.codes.size());
     const DistanceFile read = read_distance_file(dir / "v.pxdist", kHash);
     EXPECT_EQ(read.material_hash, kHash);
     EXPECT_EQ(read.volume.width, 5);
@@ -72,9 +63,9 @@ TEST(DistanceFile, RoundTripIsExact) {
 
 TEST(DistanceFile, NeverOverwritesUnlessAsked) {
     testing::TempDir dir;
-    write_bytes(dir / "v.pxdist", {'k', 'e', 'e', 'p'});
+    testing::write_text(dir / "v.pxdist", "keep");
     EXPECT_THROW(write_distance_file(dir / "v.pxdist", small_volume(), kHash), Error);
-    EXPECT_EQ(bytes_of(dir / "v.pxdist"), (std::vector<char>{'k', 'e', 'e', 'p'}));
+    EXPECT_EQ(testing::read_text(dir / "v.pxdist"), "keep");
     write_distance_file(dir / "v.pxdist", small_volume(), kHash, /*overwrite=*/true);
     EXPECT_NO_THROW(read_distance_file(dir / "v.pxdist"));
 }
@@ -83,33 +74,31 @@ TEST(DistanceFile, DamageIsAnErrorNamingTheFault) {
     testing::TempDir dir;
     const std::filesystem::path good = dir / "good.pxdist";
     write_distance_file(good, small_volume(), kHash);
-    const std::vector<char> bytes = bytes_of(good);
-    const auto variant = [&](const std::string& name, std::vector<char> b) {
+    const std::string bytes = testing::read_text(good);
+    const auto variant = [&](const std::string& name, std::string b) {
         const std::filesystem::path p = dir / name;
-        write_bytes(p, b);
+        testing::write_text(p, b);
         return p;
     };
-    std::vector<char> magic = bytes;
+    std::string magic = bytes;
     magic[3] = 'X';
     expect_read_error(variant("magic.pxdist", magic), "is not a distance volume file");
-    std::vector<char> version = bytes;
+    std::string version = bytes;
     version[8] = 9;
     expect_read_error(variant("version.pxdist", version), "format version 9");
     // Truncated anywhere: inside the magic (a prefix of it is a cut file, not another kind),
     // the header, and the payload.
     for (std::size_t size : {std::size_t(0), std::size_t(5), std::size_t(20), bytes.size() - 1}) {
-        expect_read_error(
-            variant("cut" + std::to_string(size) + ".pxdist",
-                    std::vector<char>(bytes.begin(), bytes.begin() + std::ptrdiff_t(size))),
-            size == 0 ? "is not a distance volume file" : "truncated");
+        expect_read_error(variant("cut" + std::to_string(size) + ".pxdist", bytes.substr(0, size)),
+                          size == 0 ? "is not a distance volume file" : "truncated");
     }
-    std::vector<char> longer = bytes;
-    longer.push_back(0);
+    std::string longer = bytes;
+    longer.push_back('\0');
     expect_read_error(variant("long.pxdist", longer), "extra bytes");
-    std::vector<char> header = bytes;
+    std::string header = bytes;
     header[13] ^= 1;  // the width
     expect_read_error(variant("header.pxdist", header), "header checksum");
-    std::vector<char> payload = bytes;
+    std::string payload = bytes;
     payload.back() ^= 1;
     expect_read_error(variant("payload.pxdist", payload), "payload checksum");
     expect_read_error(good, "was baked from material", kHash + 1);

@@ -49,6 +49,17 @@ struct Volume {
     }
 };
 
+// One-texel posts at full height on 6 % of the texels, the rest a low floor (heights below 0.1):
+// each bilinear post is a tent one texel either side of its centre.
+Texture2D one_texel_posts(int size, std::mt19937& rng) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<float> heights(std::size_t(size) * std::size_t(size));
+    for (float& h : heights) {
+        h = unit(rng) < 0.06f ? 1.0f : 0.1f * unit(rng);
+    }
+    return height_texture(size, [&](int x, int y) { return heights[std::size_t(y * size + x)]; });
+}
+
 vec3 view_from_angles(double elevation_deg, double azimuth_deg) {
     const double e = elevation_deg * kPi / 180, a = azimuth_deg * kPi / 180;
     return vec3(float(std::cos(e) * std::cos(a)), float(std::cos(e) * std::sin(a)),
@@ -146,12 +157,7 @@ TEST(SphereTrace, NeverStepsOverAOneTexelPost) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const int size = 64;
-    std::vector<float> heights(size * size);
-    for (float& h : heights) {
-        h = unit(rng) < 0.06f ? 1.0f : 0.1f * unit(rng);
-    }
-    const Texture2D posts =
-        height_texture(size, [&](int x, int y) { return heights[std::size_t(y * size + x)]; });
+    const Texture2D posts = one_texel_posts(size, rng);
     const float s = 0.1f;
     const Volume volume(posts, s, 32);
     for (int n : {16, 64}) {
@@ -223,12 +229,7 @@ TEST(SphereTrace, ReturnsReliefsAnswerWithFewerFetches) {
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const int size = 64;
-    std::vector<float> heights(size * size);
-    for (float& h : heights) {
-        h = unit(rng) < 0.06f ? 1.0f : 0.1f * unit(rng);
-    }
-    const Texture2D posts =
-        height_texture(size, [&](int x, int y) { return heights[std::size_t(y * size + x)]; });
+    const Texture2D posts = one_texel_posts(size, rng);
     const Texture2D noise = height_texture(size, [&](int, int) { return 0.6f * unit(rng); });
     for (const auto& [field, name] : {std::pair{&posts, "posts"}, std::pair{&noise, "noise"}}) {
         for (float s : {0.05f, 0.2f}) {
@@ -282,12 +283,7 @@ TEST(SphereTrace, ShadowsAsTheLightMarchDoes) {
     std::mt19937 rng(12);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const int size = 64;
-    std::vector<float> heights(size * size);
-    for (float& h : heights) {
-        h = unit(rng) < 0.06f ? 1.0f : 0.1f * unit(rng);
-    }
-    const Texture2D posts =
-        height_texture(size, [&](int x, int y) { return heights[std::size_t(y * size + x)]; });
+    const Texture2D posts = one_texel_posts(size, rng);
     const Texture2D noise = height_texture(size, [&](int, int) { return 0.6f * unit(rng); });
     for (const auto& [field, name] : {std::pair{&posts, "posts"}, std::pair{&noise, "noise"}}) {
         const float s = 0.1f;
