@@ -62,10 +62,12 @@ Action add_bake_command(CLI::App& app) {
         flags->app = bake->add_subcommand(kind.name, command.help);
         CLI::App& sub = *flags->app;
         flags->scene.add_material_to(sub);
-        flags->scene.options.push_back(
-            sub.add_option("--depth-scale", flags->scene.parameters.depth_scale,
-                           "Shell depth in uv units: the table is valid for this depth only")
-                ->capture_default_str());
+        if (command.for_one_depth) {
+            flags->scene.options.push_back(
+                sub.add_option("--depth-scale", flags->scene.parameters.depth_scale,
+                               "Shell depth in uv units: the table is valid for this depth only")
+                    ->capture_default_str());
+        }
         flags->apply_kind_flags = command.add_flags(sub);
         sub.add_option("--out", flags->out,
                        std::string("Table file (") + kind.file_extension +

@@ -110,16 +110,26 @@ std::function<void(BakeSettings&, bool)> add_distance_flags(CLI::App& distance) 
     };
 }
 
+// A kind whose bake has no settings of its own.
+std::function<void(BakeSettings&, bool)> add_no_flags(CLI::App& /*sub*/) {
+    return [](BakeSettings& /*settings*/, bool /*to_cache*/) {};
+}
+
 const BakeKindCommand kCommands[] = {
     {DataKind::vdm,
      "Bake the view-dependent displacement table of a material (Wang et al. 2003): rays cast "
      "with Embree over its height field bent to each curvature, then compressed (SVD)",
-     add_vdm_flags},
+     true, add_vdm_flags},
     {DataKind::distance,
      "Bake the distance volume that sphere-trace steps through (Donnelly 2005): the exact "
      "Euclidean distance to a hull of the bilinear height field, per voxel over (u, v, height), "
      "tiling, in linear time (Felzenszwalb & Huttenlocher 2012)",
-     add_distance_flags},
+     true, add_distance_flags},
+    {DataKind::maxmip,
+     "Bake the max pyramid that maxmip walks (Tevs et al. 2008): each bilinear cell's four "
+     "corners, then per level the largest height under each node, tiling, exact, in linear "
+     "time; one pyramid serves every depth scale",
+     false, add_no_flags},
 };
 
 }  // namespace

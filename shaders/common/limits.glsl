@@ -18,3 +18,18 @@ const float MIN_VIEW_COSINE = 0.001f;
 const float MIN_LIGHT_DISTANCE = 0.0001f;
 // Factor layers of the VDM table (4 components each): the rank is at most 4 * MAX_VDM_GROUPS.
 const int MAX_VDM_GROUPS = 32;
+// Node reads of maxmip's walk down its max pyramid (techniques/maxmip.glsl): each read moves the
+// ray into the next node or changes the level, about two per cell the ray crosses where it runs
+// close above the field, so 1024 covers a run of some 500 texels (a 512² material at depth 0.05
+// seen from 5° runs 290 texels).
+const int MAX_MAXMIP_STEPS = 1024;
+// The highest level maxmip's walk starts at (nodes of 8 x 8 cells). Mean reads per pixel on
+// four 512² materials at depth 0.05 from 30°, 15° and 5° (docs/techniques/maxmip.md): starting
+// at the ray's run (up to level 9) costs 2 to 7 reads more than this; starting at level 0, up to
+// 4 more on every material but grates, where no level above 1 is ever passed over.
+const int MAXMIP_START_LEVEL = 3;
+// How far (in heights: fractions of the shell's depth) the light ray of maxmip's shadow test must
+// dip below the field to count: it starts on the surface, where float rounding of its position
+// (about 3e-5 of a texel on a 512² material, times slopes of up to a height per texel) puts it a
+// little above or below.
+const float MAXMIP_SHADOW_EPSILON = 1e-4f;

@@ -7,4 +7,5 @@
 struct BakedData {
     VdmTable vdm;
     DistanceVolume distance;
+    MaxPyramid maxmip;
 };

@@ -4,6 +4,8 @@
 
 #include "bake/distance_file.hpp"
 #include "bake/distance_source.hpp"
+#include "bake/max_pyramid_file.hpp"
+#include "bake/max_pyramid_source.hpp"
 #include "bake/vdm_file.hpp"
 #include "bake/vdm_source.hpp"
 #include "core/error.hpp"
@@ -72,10 +74,35 @@ std::filesystem::path distance_cache(const Scene& scene, const BakeSettings& s) 
     return distance_cache_file(scene, s.distance_bake);
 }
 
+std::shared_ptr<const BakedTextures> max_pyramid_source(const Scene& scene,
+                                                        const BakeSettings& s) {
+    return max_pyramid_for_scene(scene, s.table_files[std::size_t(DataKind::maxmip)], s.log);
+}
+
+// The pyramid is the material's alone: any depth scale reads the same one.
+std::string material_only(const Scene& scene) {
+    return std::to_string(scene.material.hash);
+}
+
+std::string max_pyramid_bake_to_file(const Scene& scene, const BakeSettings& s,
+                                     const std::filesystem::path& file) {
+    double seconds = 0.0;
+    const MaxPyramid pyramid = bake_scene_max_pyramid(scene, s.log, &seconds);
+    write_max_pyramid_file(file, pyramid, scene.material.hash, /*overwrite=*/true);
+    return fmt::format("maxmip: {}, {} x {} cells, {} levels in {:.3f} s", scene.material.name,
+                       pyramid.width, pyramid.height, pyramid.top_level + 1, seconds);
+}
+
+std::filesystem::path max_pyramid_cache(const Scene& scene, const BakeSettings& /*s*/) {
+    return max_pyramid_cache_file(scene);
+}
+
 constexpr BakerInfo kBakers[] = {
     {DataKind::vdm, vdm_source, material_and_depth, vdm_bake_to_file, vdm_cache_file, false},
     {DataKind::distance, distance_source, material_and_depth, distance_bake_to_file, distance_cache,
      true},
+    {DataKind::maxmip, max_pyramid_source, material_only, max_pyramid_bake_to_file,
+     max_pyramid_cache, true},
 };
 static_assert(std::size(kBakers) == kDataKindCount, "one baker per DataKind");
 

@@ -35,6 +35,7 @@ enum class Technique {
     relief,
     secant,
     sphere_trace,
+    maxmip,
     vdm,
     truth
 };

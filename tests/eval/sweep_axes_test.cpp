@@ -38,6 +38,8 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "sphere-trace layers=8 refinements=5",
                                                "sphere-trace layers=32 refinements=5",
                                                "sphere-trace shadows",
+                                               "maxmip",
+                                               "maxmip shadows",
                                                "vdm",
                                                "vdm shadows"};
     EXPECT_EQ(names, expected);

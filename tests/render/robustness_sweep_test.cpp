@@ -20,7 +20,7 @@ bool all_finite(const std::vector<float>& values) {
 
 TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
     // The most any technique may fetch per pixel: pom/steep take MAX_LAYERS + 1;
-    // parallax-slope 1 + 5 per iteration.
+    // parallax-slope 1 + 5 per iteration; maxmip's walk reads at most MAX_MAXMIP_STEPS nodes.
     const int bound = std::max(shader::MAX_LAYERS + 1, 1 + 5 * shader::MAX_SLOPE_ITERATIONS);
     int frames = 0;
     for (const std::string& material : builtin_material_names()) {
@@ -53,7 +53,9 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
                         ASSERT_TRUE(all_finite(f.u) && all_finite(f.v)) << where;
                         ASSERT_TRUE(all_finite(f.depth) && all_finite(f.mask)) << where;
                         ASSERT_TRUE(all_finite(f.fetches)) << where;
-                        ASSERT_LE(f.stats.max_fetches, bound) << where;
+                        ASSERT_LE(f.stats.max_fetches,
+                                  t.id == Technique::maxmip ? shader::MAX_MAXMIP_STEPS : bound)
+                            << where;
                         ++frames;
                     }
                 }

@@ -7,6 +7,7 @@
 #include "core/scene.hpp"
 #include "core/techniques.hpp"
 #include "support/small_distance.hpp"
+#include "support/small_max_pyramid.hpp"
 #include "support/small_vdm.hpp"
 
 namespace parallax::testing {
@@ -20,6 +21,9 @@ inline void attach_small(DataKind kind, Scene& scene) {
             break;
         case DataKind::distance:
             attach_small_distance(scene);
+            break;
+        case DataKind::maxmip:
+            attach_max_pyramid(scene);
             break;
     }
 }
