@@ -14,7 +14,7 @@ namespace parallax::cli {
 
 struct BakeKindCommand {
     DataKind kind;
-    const char* help;  // the subcommand's description
+    const char* help;    // the subcommand's description
     bool for_one_depth;  // the table is valid for the --depth-scale it was baked at only
     // Adds the kind's flags to `sub`; the function it returns checks them (parallax::Error
     // naming the flag) and writes them into the settings, before any work. `to_cache`: no --out

@@ -69,9 +69,9 @@ OpenedBakedFile open_baked_file(const BakedFileFormat& format, const std::filesy
         for (int i = 0; i < 8; ++i) {
             shown += format.magic[i] == '\n' ? std::string("\\n") : std::string(1, format.magic[i]);
         }
-        fail_baked_file(format, path,
-                        fmt::format("is not a {} (it does not start with \"{}\")", format.name,
-                                    shown));
+        fail_baked_file(
+            format, path,
+            fmt::format("is not a {} (it does not start with \"{}\")", format.name, shown));
     }
     const std::string truncated = fmt::format("is truncated: expected at least {} bytes, found {}",
                                               format.header_bytes, file.file_bytes);

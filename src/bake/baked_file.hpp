@@ -17,11 +17,11 @@
 namespace parallax {
 
 struct BakedFileFormat {
-    const char* magic;          // 8 bytes, e.g. "PLXDIST\n"
-    const char* name;           // for messages, e.g. "distance volume file"
-    std::uint32_t version;      // the format version this build reads and writes
-    std::size_t header_bytes;   // magic, version, the kind's fields, both checksums
-    const char* bake_command;   // what makes a new file, e.g. "parallax bake distance"
+    const char* magic;         // 8 bytes, e.g. "PLXDIST\n"
+    const char* name;          // for messages, e.g. "distance volume file"
+    std::uint32_t version;     // the format version this build reads and writes
+    std::size_t header_bytes;  // magic, version, the kind's fields, both checksums
+    const char* bake_command;  // what makes a new file, e.g. "parallax bake distance"
 };
 
 [[noreturn]] void fail_baked_file(const BakedFileFormat& format, const std::filesystem::path& path,
@@ -35,9 +35,9 @@ void write_baked_file(const BakedFileFormat& format, const std::filesystem::path
                       bool overwrite);
 
 struct OpenedBakedFile {
-    std::ifstream in;                   // positioned at the payload
-    std::uint64_t file_bytes = 0;       // the whole file's size
-    std::vector<std::uint8_t> header;   // all header_bytes of it
+    std::ifstream in;                  // positioned at the payload
+    std::uint64_t file_bytes = 0;      // the whole file's size
+    std::vector<std::uint8_t> header;  // all header_bytes of it
     std::uint64_t payload_checksum = 0;
 
     // A reader over the kind's fields (after magic and version).

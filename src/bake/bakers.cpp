@@ -74,8 +74,7 @@ std::filesystem::path distance_cache(const Scene& scene, const BakeSettings& s) 
     return distance_cache_file(scene, s.distance_bake);
 }
 
-std::shared_ptr<const BakedTextures> max_pyramid_source(const Scene& scene,
-                                                        const BakeSettings& s) {
+std::shared_ptr<const BakedTextures> max_pyramid_source(const Scene& scene, const BakeSettings& s) {
     return max_pyramid_for_scene(scene, s.table_files[std::size_t(DataKind::maxmip)], s.log);
 }
 

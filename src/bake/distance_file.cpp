@@ -60,12 +60,12 @@ DistanceFile read_distance_file(const std::filesystem::path& path,
     if (v.width < 1 || v.height < 1 || v.width > kMaxSide || v.height > kMaxSide || v.slices < 2 ||
         v.slices > 256 || !(v.depth_scale >= 0.0f) || !std::isfinite(v.depth_scale) ||
         !(v.max_distance > 0.0f) || !std::isfinite(v.max_distance)) {
-        fail_baked_file(kFormat, path,
-                        fmt::format("has an invalid header: {} x {} x {} voxels, depth scale {:g}, "
-                                    "max distance {:g} (expected sides 1 to {}, 2 to 256 slices, "
-                                    "finite scales, a positive max distance)",
-                                    v.width, v.height, v.slices, v.depth_scale, v.max_distance,
-                                    kMaxSide));
+        fail_baked_file(
+            kFormat, path,
+            fmt::format("has an invalid header: {} x {} x {} voxels, depth scale {:g}, "
+                        "max distance {:g} (expected sides 1 to {}, 2 to 256 slices, "
+                        "finite scales, a positive max distance)",
+                        v.width, v.height, v.slices, v.depth_scale, v.max_distance, kMaxSide));
     }
     if (voxel_count(v.width, v.height, v.slices) > kMaxDistanceVoxels) {
         fail_baked_file(kFormat, path,

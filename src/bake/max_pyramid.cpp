@@ -29,8 +29,8 @@ MaxPyramid bake_max_pyramid(const Texture2D& material) {
     p.height = heights.height;
     p.top_level = max_pyramid_top_level(p.width, p.height);
     const auto h = [&](int x, int y) {
-        return heights.texels[std::size_t(y % p.height) * std::size_t(p.width) +
-                              std::size_t(x % p.width)]
+        return heights
+            .texels[std::size_t(y % p.height) * std::size_t(p.width) + std::size_t(x % p.width)]
             .a;
     };
     p.corners.resize(std::size_t(p.width) * std::size_t(p.height));

@@ -16,8 +16,8 @@ namespace parallax {
 namespace {
 
 // magic 8, version 4, width, height 8, material hash 8, payload checksum 8, header checksum 8.
-constexpr BakedFileFormat kFormat = {"PLXMMIP\n", "max pyramid file", kMaxPyramidFormatVersion,
-                                     44, "parallax bake maxmip"};
+constexpr BakedFileFormat kFormat = {"PLXMMIP\n", "max pyramid file", kMaxPyramidFormatVersion, 44,
+                                     "parallax bake maxmip"};
 
 // Floats in the payload: 4 per cell, then every level's nodes.
 std::size_t value_count(const MaxPyramid& p) {

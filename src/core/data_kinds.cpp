@@ -13,8 +13,8 @@ constexpr DataKindInfo kDataKinds[] = {
     {DataKind::distance, "distance", "distance",
      "distance volume over (u, v, height), exact to a hull of the bilinear field (Donnelly 2005)",
      ".pxdist", "distance_volume", 4},
-    {DataKind::maxmip, "maxmip",
-     "maxmip", "max pyramid of the bilinear height field: each cell's corners, then maxima (Tevs 2008)",
+    {DataKind::maxmip, "maxmip", "maxmip",
+     "max pyramid of the bilinear height field: each cell's corners, then maxima (Tevs 2008)",
      ".pxmaxmip", "max_pyramid", 5},
 };
 static_assert(std::size(kDataKinds) == kDataKindCount, "one row per DataKind");

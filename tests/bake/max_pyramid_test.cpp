@@ -104,7 +104,8 @@ TEST(MaxPyramid, TexturesHoldEachNodeWhereTexelFetchReadsIt) {
                 if (k == 0) {
                     EXPECT_EQ(texel, p.corners[std::size_t(y * 12 + x)]);
                 } else {
-                    EXPECT_EQ(texel.r, p.maxima[std::size_t(k - 1)][std::size_t(y * p.nodes_x(k) + x)]);
+                    EXPECT_EQ(texel.r,
+                              p.maxima[std::size_t(k - 1)][std::size_t(y * p.nodes_x(k) + x)]);
                 }
             }
         }
@@ -174,9 +175,9 @@ TEST(MaxPyramidFile, CachePathFollowsXdgAndEveryKeyInput) {
     const std::filesystem::path base = max_pyramid_cache_path(kHash, 512, 512);
     EXPECT_EQ(base.parent_path(), dir.path() / "parallax" / "maxmip");
     EXPECT_EQ(base.extension(), ".pxmaxmip");
-    const std::set<std::filesystem::path> paths = {base, max_pyramid_cache_path(kHash + 1, 512, 512),
-                                                   max_pyramid_cache_path(kHash, 256, 512),
-                                                   max_pyramid_cache_path(kHash, 512, 256)};
+    const std::set<std::filesystem::path> paths = {
+        base, max_pyramid_cache_path(kHash + 1, 512, 512), max_pyramid_cache_path(kHash, 256, 512),
+        max_pyramid_cache_path(kHash, 512, 256)};
     EXPECT_EQ(paths.size(), 4u);
 }
 

@@ -17,8 +17,7 @@ inline std::shared_ptr<const MaxPyramidTextures> max_pyramid_of(const Texture2D&
 }
 
 inline void attach_max_pyramid(Scene& scene) {
-    scene.baked[std::size_t(DataKind::maxmip)] =
-        max_pyramid_of(scene.texture, scene.material.hash);
+    scene.baked[std::size_t(DataKind::maxmip)] = max_pyramid_of(scene.texture, scene.material.hash);
 }
 
 }  // namespace parallax::testing

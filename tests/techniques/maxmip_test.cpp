@@ -2,8 +2,9 @@
 // as the CPU renderer calls it: the bilinear patch's hit in closed form; the walk's answer equals
 // a converged search of the bilinear field (double precision, dense samples per cell and
 // bisection) to 1e-4 texel on random fields, odd sizes, one-texel posts and walls, views down to
-// 2° and unwrapped uvs; and every input the robustness test gives the other techniques ends
-// finite, on the ray, within MAX_MAXMIP_STEPS reads.
+// 2° and unwrapped uvs; its shadow test agrees with the densely sampled light ray; and every input
+// the robustness test gives the other techniques ends finite, on the ray, within MAX_MAXMIP_STEPS
+// reads.
 //
 // Notation as in analytic_test.cpp: the ray from the top at uv0 reaches depth fraction t at
 // uv0 + t F, F = -v.xy / v.z * s, height 1 - t; the hit is the first t with 1 - t <= D.
@@ -56,9 +57,9 @@ double field(const TextureLevel& level, dvec2 c) {
     const double x0 = std::floor(c.x), y0 = std::floor(c.y);
     const auto at = [&](double x, double y) {
         const auto wrap = [](double i, int n) { return int(i - std::floor(i / n) * n); };
-        return double(level.texels[std::size_t(wrap(y, level.height) * level.width +
-                                               wrap(x, level.width))]
-                          .a);
+        return double(
+            level.texels[std::size_t(wrap(y, level.height) * level.width + wrap(x, level.width))]
+                .a);
     };
     const double ax = c.x - x0, ay = c.y - y0;
     const double bottom = at(x0, y0) + (at(x0 + 1, y0) - at(x0, y0)) * ax;
@@ -146,7 +147,8 @@ std::vector<std::pair<std::string, Texture2D>> fields() {
 
 TEST(Maxmip, BilinearPatchHitIsTheFirstRoot) {
     // A flat patch at 0.25, entered at height 0.75 straight down: 0.5 below the entry.
-    EXPECT_FLOAT_EQ(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 1.0f), 0.5f);
+    EXPECT_FLOAT_EQ(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 1.0f),
+                    0.5f);
     // Too short a part of the ray: no hit.
     EXPECT_EQ(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 0.4f), -1.0f);
     // Entered at or below: the entry.
@@ -158,9 +160,9 @@ TEST(Maxmip, BilinearPatchHitIsTheFirstRoot) {
                 0.3f, 1e-6f);
     // The twisted patch h = a b along the diagonal a = b = tau from height 0.5: 0.5 - tau = tau^2,
     // the quadratic's positive root (sqrt(3) - 1) / 2.
-    EXPECT_NEAR(bilinear_patch_hit(vec4(0.0f, 0.0f, 0.0f, 1.0f), vec2(0.0f), vec2(1.0f), 0.5f,
-                                   -1.0f, 1.0f),
-                (std::sqrt(3.0f) - 1.0f) / 2.0f, 1e-6f);
+    EXPECT_NEAR(
+        bilinear_patch_hit(vec4(0.0f, 0.0f, 0.0f, 1.0f), vec2(0.0f), vec2(1.0f), 0.5f, -1.0f, 1.0f),
+        (std::sqrt(3.0f) - 1.0f) / 2.0f, 1e-6f);
     // A ray sinking more slowly than the patch falls away under it never meets it: h = 0.8 (1 - a)
     // with a = 2 tau falls by 1.6 per unit tau, the ray by 1.
     EXPECT_EQ(bilinear_patch_hit(vec4(0.8f, 0.0f, 0.8f, 0.0f), vec2(0.0f, 0.5f), vec2(2.0f, 0.0f),
@@ -192,9 +194,8 @@ TEST(Maxmip, HitEqualsTheConvergedSearchOnRandomFieldsAndViews) {
                 for (int i = 0; i < 150; ++i) {
                     const vec3 v = view_from_angles(elevation, 360.0 * unit(rng));
                     const vec2 uv(6.0f * unit(rng) - 3.0f, 6.0f * unit(rng) - 3.0f);
-                    const TraceResult r =
-                        trace(Technique::maxmip, sampler2D{&material}, uv, v, params(depth),
-                              pyramid.baked);
+                    const TraceResult r = trace(Technique::maxmip, sampler2D{&material}, uv, v,
+                                                params(depth), pyramid.baked);
                     ASSERT_LT(r.fetches, MAX_MAXMIP_STEPS) << name << " ended by the bound";
                     const dvec3 b = bent_view(v);
                     const dvec2 dc = -dvec2(b.x, b.y) / b.z * double(depth) * size;
@@ -268,6 +269,73 @@ TEST(Maxmip, EveryInputEndsFiniteOnTheRayWithinTheBound) {
             }
         }
     }
+}
+
+// The shadow walk against the light ray sampled densely in double, from points on the surface
+// (the view walk's hits) towards lights from 5° to 85°: where the sampled ray dips clearly below
+// the field (by 2 epsilon) the walk shadows, where it never comes within epsilon / 2 of dipping
+// the walk lights, and the cases in between (a light ray that grazes the field) are few.
+TEST(Maxmip, ShadowsWhereTheConvergedLightRayDips) {
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const double epsilon = MAXMIP_SHADOW_EPSILON;
+    int shadowed = 0, lit = 0, between = 0;
+    for (const auto& [name, material] : fields()) {
+        const Pyramid pyramid(material);
+        const TextureLevel& level = material.levels[0];
+        const dvec2 size(level.width, level.height);
+        for (int i = 0; i < 600; ++i) {
+            const vec2 uv(unit(rng), unit(rng));
+            const TechniqueParams p = params(0.05f + 0.15f * unit(rng));
+            const TraceResult hit = trace(
+                Technique::maxmip, sampler2D{&material}, uv,
+                view_from_angles(10.0 + 80.0 * unit(rng), 360.0 * unit(rng)), p, pyramid.baked);
+            const vec3 light = view_from_angles(5.0 + 80.0 * unit(rng), 360.0 * unit(rng));
+            int fetches = 0;
+            const bool walk =
+                maxmip_in_shadow(sampler2D{&material}, pyramid.baked, hit, light, p, fetches);
+            ASSERT_LE(fetches, MAX_MAXMIP_STEPS);
+            const dvec3 l = bent_view(light);
+            const double above = 1.0 - double(hit.height);
+            const dvec2 c0 = dvec2(hit.uv) * size - 0.5;
+            const dvec2 dc = dvec2(l.x, l.y) / l.z * double(p.depth_scale) * above * size;
+            double least = 0.0;
+            sample_ray(c0, dc, [&](double t) {
+                least = std::min(least, double(hit.height) + t * above - field(level, c0 + dc * t));
+                return false;
+            });
+            if (least < -2.0 * epsilon) {
+                EXPECT_TRUE(walk) << name << " point " << i << ": the light ray dips " << least;
+                ++shadowed;
+            } else if (least > -0.5 * epsilon) {
+                EXPECT_FALSE(walk)
+                    << name << " point " << i << ": the light ray clears by " << least;
+                ++lit;
+            } else {
+                ++between;
+            }
+        }
+    }
+    std::printf("shadowed %d, lit %d, grazing %d\n", shadowed, lit, between);
+    EXPECT_GT(shadowed, 300);
+    EXPECT_GT(lit, 300);
+    EXPECT_LE(between, (shadowed + lit) / 100);
+}
+
+TEST(Maxmip, FlatFieldsAreLitAndLightsBelowTheHorizonShadow) {
+    const Texture2D flat = height_texture(16, [](int, int) { return 0.4f; });
+    const Pyramid pyramid(flat);
+    TraceResult on_floor = trace(Technique::maxmip, sampler2D{&flat}, vec2(0.3f, 0.6f),
+                                 view_from_angles(40.0, 10.0), params(0.1f), pyramid.baked);
+    EXPECT_NEAR(on_floor.height, 0.4f, 1e-6f);
+    for (double elevation : {1.0, 5.0, 45.0, 90.0}) {
+        int fetches = 0;
+        EXPECT_FALSE(maxmip_in_shadow(sampler2D{&flat}, pyramid.baked, on_floor,
+                                      view_from_angles(elevation, 70.0), params(0.1f), fetches));
+    }
+    int fetches = 0;
+    EXPECT_TRUE(maxmip_in_shadow(sampler2D{&flat}, pyramid.baked, on_floor,
+                                 vec3(0.6f, 0.8f, -0.01f), params(0.1f), fetches));
 }
 
 // Straight down the walk reads the one cell under the pixel: one fetch, the exact height.

@@ -175,6 +175,21 @@ TEST(View, BakesTheDistanceVolumeForSphereTrace) {
               kMinChanged);
 }
 
+// maxmip reads a max pyramid, which the viewer bakes (milliseconds) into an empty cache.
+TEST(View, BakesTheMaxPyramidForMaxmip) {
+    ASSERT_TRUE(xvfb_available());
+    TempDir dir;
+    const std::string cache = "XDG_CACHE_HOME=" + (dir / "cache").string() + " ";
+    const CliResult maxmip = view_under_xvfb(dir / "maxmip.png", "--technique maxmip", cache);
+    ASSERT_EQ(maxmip.exit_code, 0) << maxmip.err;
+    EXPECT_NE(maxmip.err.find("baking max pyramid"), std::string::npos) << maxmip.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "cache" / "parallax" / "maxmip"));
+    const CliResult none = view_under_xvfb(dir / "none.png", "--technique none");
+    ASSERT_EQ(none.exit_code, 0) << none.err;
+    EXPECT_GT(changed_fraction(load_image(dir / "maxmip.png"), load_image(dir / "none.png")),
+              kMinChanged);
+}
+
 TEST(View, WithoutADisplayFailsInOneLineNamingIt) {
     TempDir dir;
     const CliResult r = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PARALLAX_CLI) +
