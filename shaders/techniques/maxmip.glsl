@@ -102,6 +102,28 @@ float axis_exit(float c0, float dc, float lo, float hi) {
     return 2.0f;
 }
 
+// Moves node index n of `level` one node along an axis, up the axis for direction > 0, past the
+// tile's edge into the next tile (tile: the cell-space position of its first cell, moved by the
+// tile's `cells`). Returns whether it changed tile.
+bool step_node(INOUT(int) n, INOUT(float) tile, float direction, int level, int cells) {
+    if (direction > 0.0f) {
+        n += 1;
+        if (float(n) * float(1 << level) < float(cells)) {
+            return false;
+        }
+        n = 0;
+        tile += float(cells);
+        return true;
+    }
+    n -= 1;
+    if (n >= 0) {
+        return false;
+    }
+    n = (cells - 1) >> level;
+    tile -= float(cells);
+    return true;
+}
+
 // The walk (above) of the ray from cell-space c0 (in the first tile: [0, W) x [0, H)) with
 // height z0 + t dz. light_ray: the shadow test's meeting (a dip below the patch) instead of the
 // view ray's first root. Returns true when the ray met the field, at t; false at the end of the
@@ -190,38 +212,10 @@ bool maxmip_walk(BakedData baked, vec2 c0, vec2 dc, float z0, float dz, bool lig
         int parent_y = ny >> 1;
         bool new_tile = false;
         if (exit_x <= t_exit) {
-            if (dc.x > 0.0f) {
-                nx += 1;
-                if (float(nx) * side >= size.x) {
-                    nx = 0;
-                    tile_x += size.x;
-                    new_tile = true;
-                }
-            } else {
-                nx -= 1;
-                if (nx < 0) {
-                    nx = (width - 1) >> level;
-                    tile_x -= size.x;
-                    new_tile = true;
-                }
-            }
+            new_tile = step_node(nx, tile_x, dc.x, level, width) || new_tile;
         }
         if (exit_y <= t_exit) {
-            if (dc.y > 0.0f) {
-                ny += 1;
-                if (float(ny) * side >= size.y) {
-                    ny = 0;
-                    tile_y += size.y;
-                    new_tile = true;
-                }
-            } else {
-                ny -= 1;
-                if (ny < 0) {
-                    ny = (height - 1) >> level;
-                    tile_y -= size.y;
-                    new_tile = true;
-                }
-            }
+            new_tile = step_node(ny, tile_y, dc.y, level, height) || new_tile;
         }
         float node_max = level == 0 ? max(max(node.r, node.g), max(node.b, node.a)) : node.r;
         if (level < top_level && z0 + dz * t > node_max &&

@@ -96,6 +96,16 @@ OpenedBakedFile open_baked_file(const BakedFileFormat& format, const std::filesy
     return file;
 }
 
+void check_baked_material(const BakedFileFormat& format, const std::filesystem::path& path,
+                          std::uint64_t found, std::optional<std::uint64_t> expected) {
+    if (expected && *expected != found) {
+        fail_baked_file(format, path,
+                        fmt::format("was baked from material {:016x}, the scene's material is "
+                                    "{:016x}",
+                                    found, *expected));
+    }
+}
+
 void read_baked_payload(const BakedFileFormat& format, const std::filesystem::path& path,
                         OpenedBakedFile& file, std::span<std::uint8_t> payload,
                         const std::string& shape) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -46,6 +47,10 @@ struct OpenedBakedFile {
 
 // Opens `path` and checks its magic, version, length of header and header checksum.
 OpenedBakedFile open_baked_file(const BakedFileFormat& format, const std::filesystem::path& path);
+
+// Throws naming the file when `expected` is given and is not the material hash the file holds.
+void check_baked_material(const BakedFileFormat& format, const std::filesystem::path& path,
+                          std::uint64_t found, std::optional<std::uint64_t> expected);
 
 // Reads the payload of `payload.size()` bytes (the kind's fields give it; `shape` says what for,
 // e.g. "4 x 4 x 8 voxels") and checks that the file ends there and the checksum.

@@ -72,12 +72,7 @@ DistanceFile read_distance_file(const std::filesystem::path& path,
                         fmt::format("has {} x {} x {} voxels, more than this build reads ({} M)",
                                     v.width, v.height, v.slices, kMaxDistanceVoxels >> 20));
     }
-    if (expected_material_hash && *expected_material_hash != file.material_hash) {
-        fail_baked_file(kFormat, path,
-                        fmt::format("was baked from material {:016x}, the scene's material is "
-                                    "{:016x}",
-                                    file.material_hash, *expected_material_hash));
-    }
+    check_baked_material(kFormat, path, file.material_hash, expected_material_hash);
     v.codes.resize(std::size_t(voxel_count(v.width, v.height, v.slices)));
     read_baked_payload(kFormat, path, opened, v.codes,
                        fmt::format("{} x {} x {} voxels", v.width, v.height, v.slices));

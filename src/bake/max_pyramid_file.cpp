@@ -66,12 +66,7 @@ MaxPyramidFile read_max_pyramid_file(const std::filesystem::path& path,
                                     "side)",
                                     p.width, p.height, kMaxPyramidSide));
     }
-    if (expected_material_hash && *expected_material_hash != file.material_hash) {
-        fail_baked_file(kFormat, path,
-                        fmt::format("was baked from material {:016x}, the scene's material is "
-                                    "{:016x}",
-                                    file.material_hash, *expected_material_hash));
-    }
+    check_baked_material(kFormat, path, file.material_hash, expected_material_hash);
     p.top_level = max_pyramid_top_level(p.width, p.height);
     std::vector<std::uint8_t> bytes(4 * value_count(p));
     read_baked_payload(kFormat, path, opened, bytes,

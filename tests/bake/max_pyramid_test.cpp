@@ -13,6 +13,7 @@
 #include "bake/max_pyramid_file.hpp"
 #include "bake/max_pyramid_textures.hpp"
 #include "core/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 #include "support/text_file.hpp"
 
@@ -137,14 +138,7 @@ TEST(MaxPyramidFile, RoundTripIsExactAndNeverOverwritesUnlessAsked) {
 
 void expect_read_error(const std::filesystem::path& path, const std::string& part,
                        std::optional<std::uint64_t> hash = std::nullopt) {
-    try {
-        read_max_pyramid_file(path, hash);
-        ADD_FAILURE() << "no error reading " << path << " (expected '" << part << "')";
-    } catch (const Error& error) {
-        const std::string what = error.what();
-        EXPECT_NE(what.find(path.string()), std::string::npos) << what;
-        EXPECT_NE(what.find(part), std::string::npos) << what;
-    }
+    testing::expect_file_error([&] { read_max_pyramid_file(path, hash); }, path, part);
 }
 
 // The frame (magic, version, checksums) is baked_file.cpp's, tested in full by the distance file's

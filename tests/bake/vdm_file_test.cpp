@@ -15,6 +15,7 @@
 #include "bake/vdm_compress.hpp"
 #include "bake/vdm_file.hpp"
 #include "core/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace parallax {
@@ -51,17 +52,9 @@ void write_bytes(const std::filesystem::path& path, const std::vector<char>& byt
     out.write(bytes.data(), std::streamsize(bytes.size()));
 }
 
-// read_vdm_file must throw parallax::Error whose message names the file and contains `part`.
 void expect_read_error(const std::filesystem::path& path, const std::string& part,
                        std::optional<std::uint64_t> hash = std::nullopt) {
-    try {
-        read_vdm_file(path, hash);
-        ADD_FAILURE() << "no error reading " << path << " (expected '" << part << "')";
-    } catch (const Error& error) {
-        const std::string message = error.what();
-        EXPECT_NE(message.find("'" + path.string() + "'"), std::string::npos) << message;
-        EXPECT_NE(message.find(part), std::string::npos) << message;
-    }
+    testing::expect_file_error([&] { read_vdm_file(path, hash); }, path, part);
 }
 
 void expect_same(const VdmCompressed& a, const VdmCompressed& b) {
