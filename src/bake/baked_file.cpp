@@ -106,16 +106,18 @@ void check_baked_material(const BakedFileFormat& format, const std::filesystem::
     }
 }
 
-void read_baked_payload(const BakedFileFormat& format, const std::filesystem::path& path,
-                        OpenedBakedFile& file, std::span<std::uint8_t> payload,
-                        const std::string& shape) {
-    const std::uint64_t expected = format.header_bytes + payload.size();
+std::vector<std::uint8_t> read_baked_payload(const BakedFileFormat& format,
+                                             const std::filesystem::path& path,
+                                             OpenedBakedFile& file, std::uint64_t bytes,
+                                             const std::string& shape) {
+    const std::uint64_t expected = format.header_bytes + bytes;
     if (file.file_bytes != expected) {
         fail_baked_file(format, path,
                         fmt::format("{}: expected {} bytes for {}, found {}",
                                     file.file_bytes < expected ? "is truncated" : "has extra bytes",
                                     expected, shape, file.file_bytes));
     }
+    std::vector<std::uint8_t> payload(static_cast<std::size_t>(bytes));
     file.in.read(reinterpret_cast<char*>(payload.data()), std::streamsize(payload.size()));
     if (std::uint64_t(file.in.gcount()) != payload.size()) {
         fail_baked_file(format, path, "could not be read to its end");
@@ -123,6 +125,7 @@ void read_baked_payload(const BakedFileFormat& format, const std::filesystem::pa
     if (fnv1a64(payload.data(), payload.size()) != file.payload_checksum) {
         fail_baked_file(format, path, "is damaged: payload checksum mismatch");
     }
+    return payload;
 }
 
 }  // namespace parallax

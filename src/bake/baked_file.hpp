@@ -52,10 +52,12 @@ OpenedBakedFile open_baked_file(const BakedFileFormat& format, const std::filesy
 void check_baked_material(const BakedFileFormat& format, const std::filesystem::path& path,
                           std::uint64_t found, std::optional<std::uint64_t> expected);
 
-// Reads the payload of `payload.size()` bytes (the kind's fields give it; `shape` says what for,
-// e.g. "4 x 4 x 8 voxels") and checks that the file ends there and the checksum.
-void read_baked_payload(const BakedFileFormat& format, const std::filesystem::path& path,
-                        OpenedBakedFile& file, std::span<std::uint8_t> payload,
-                        const std::string& shape);
+// Reads the payload of `bytes` bytes (the kind's fields give it; `shape` says what for, e.g.
+// "4 x 4 x 8 voxels"): checks that the file ends there before allocating anything (a damaged
+// size must not allocate gigabytes), then the checksum.
+std::vector<std::uint8_t> read_baked_payload(const BakedFileFormat& format,
+                                             const std::filesystem::path& path,
+                                             OpenedBakedFile& file, std::uint64_t bytes,
+                                             const std::string& shape);
 
 }  // namespace parallax

@@ -73,9 +73,8 @@ DistanceFile read_distance_file(const std::filesystem::path& path,
                                     v.width, v.height, v.slices, kMaxDistanceVoxels >> 20));
     }
     check_baked_material(kFormat, path, file.material_hash, expected_material_hash);
-    v.codes.resize(std::size_t(voxel_count(v.width, v.height, v.slices)));
-    read_baked_payload(kFormat, path, opened, v.codes,
-                       fmt::format("{} x {} x {} voxels", v.width, v.height, v.slices));
+    v.codes = read_baked_payload(kFormat, path, opened, voxel_count(v.width, v.height, v.slices),
+                                 fmt::format("{} x {} x {} voxels", v.width, v.height, v.slices));
     return file;
 }
 

@@ -68,9 +68,9 @@ MaxPyramidFile read_max_pyramid_file(const std::filesystem::path& path,
     }
     check_baked_material(kFormat, path, file.material_hash, expected_material_hash);
     p.top_level = max_pyramid_top_level(p.width, p.height);
-    std::vector<std::uint8_t> bytes(4 * value_count(p));
-    read_baked_payload(kFormat, path, opened, bytes,
-                       fmt::format("a {} x {} material's pyramid", p.width, p.height));
+    const std::vector<std::uint8_t> bytes =
+        read_baked_payload(kFormat, path, opened, 4 * std::uint64_t(value_count(p)),
+                           fmt::format("a {} x {} material's pyramid", p.width, p.height));
     file_bytes::Reader values(bytes.data(), bytes.size());
     const auto next = [&] {
         const float v = values.f32();

@@ -13,6 +13,7 @@
 #include "bake/max_pyramid_file.hpp"
 #include "bake/max_pyramid_textures.hpp"
 #include "core/error.hpp"
+#include "core/hash.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 #include "support/text_file.hpp"
@@ -161,6 +162,19 @@ TEST(MaxPyramidFile, DamageIsAnErrorNamingTheFault) {
     payload[60] ^= 1;
     expect_read_error(variant("payload", payload), "payload checksum");
     expect_read_error(good, "was baked from material", kHash + 1);
+    // A header that claims the largest size over a small payload (its checksum made right): an
+    // error from the file's size, before 4 GB are allocated for the payload.
+    std::string huge = bytes;
+    for (int offset : {12, 16}) {
+        for (int i = 0; i < 4; ++i) {
+            huge[std::size_t(offset + i)] = char((kMaxPyramidSide >> (8 * i)) & 0xff);
+        }
+    }
+    const std::uint64_t checksum = fnv1a64(reinterpret_cast<const std::uint8_t*>(huge.data()), 36);
+    for (int i = 0; i < 8; ++i) {
+        huge[std::size_t(36 + i)] = char((checksum >> (8 * i)) & 0xff);
+    }
+    expect_read_error(variant("huge", huge), "is truncated: expected 4652881280 bytes");
 }
 
 TEST(MaxPyramidFile, CachePathFollowsXdgAndEveryKeyInput) {

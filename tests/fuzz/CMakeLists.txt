@@ -6,7 +6,8 @@
 set(PARALLAX_FUZZ_SECONDS 15 CACHE STRING "Seconds of each fuzz target's run in the suite")
 set(run_target ${CMAKE_CURRENT_SOURCE_DIR}/run_target.sh)
 
-foreach(target image scene vdm_file)
+# The same list as ./run fuzz's.
+foreach(target image scene vdm_file baked_file)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
   target_link_libraries(${target}_fuzz PRIVATE parallax_library)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
