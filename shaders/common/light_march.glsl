@@ -12,12 +12,17 @@
 // light below the tangent plane (l.z <= 0) shadows, as vdm's test has it.
 // Up to MAX_LAYERS - 1 fetches (m - 1 <= n - 1).
 
+// The shell above a point at `height`: none at or above the top, or for NaN (shared with maxmip's
+// shadow walk).
+float shell_above(float height) {
+    return height < 1.0f ? 1.0f - max(height, 0.0f) : 0.0f;
+}
+
 // The light ray's samples for a point at `height` and a light l above the tangent plane: returns
 // m, and the step of uv and of height between samples (shared with sphere-trace's shadow test).
 int light_march_steps(float height, vec3 l, TechniqueParams p, OUT(vec2) step_uv,
                       OUT(float) step_height) {
-    // The shell above the point; none for a height at or above the top, or NaN.
-    float above = height < 1.0f ? 1.0f - max(height, 0.0f) : 0.0f;
+    float above = shell_above(height);
     int steps = int(ceil(above * float(layer_count(l, p))));
     step_height = above / float(max(steps, 1));
     step_uv = -full_depth_offset(l, p.depth_scale) * step_height;

@@ -124,17 +124,22 @@ bool step_node(INOUT(int) n, INOUT(float) tile, float direction, int level, int 
     return true;
 }
 
-// The walk (above) of the ray from cell-space c0 (in the first tile: [0, W) x [0, H)) with
-// height z0 + t dz. light_ray: the shadow test's meeting (a dip below the patch) instead of the
-// view ray's first root. Returns true when the ray met the field, at t; false at the end of the
-// ray or of the bound, with t the point reached.
-bool maxmip_walk(BakedData baked, vec2 c0, vec2 dc, float z0, float dz, bool light_ray,
+// The walk (above) of the ray uv + t offset (uv units) with height z0 + t dz. light_ray: the
+// shadow test's meeting (a dip below the patch) instead of the view ray's first root. Returns
+// true when the ray met the field, at t; false at the end of the ray or of the bound, with t the
+// point reached.
+bool maxmip_walk(BakedData baked, vec2 uv, vec2 offset, float z0, float dz, bool light_ray,
                  OUT(float) t, INOUT(int) fetches) {
     // GLSL keeps samplers out of local variables, so baked.maxmip is read in place.
     int width = baked.maxmip.params.width;
     int height = baked.maxmip.params.height;
     int top_level = baked.maxmip.params.top_level;
     vec2 size = vec2(float(width), float(height));
+    // Cell space, the start moved by whole tiles into the first one, [0, W) x [0, H) (the field
+    // tiles, so nothing changes; t means the same in the caller's unwrapped uv).
+    vec2 start = uv * size - 0.5f;
+    vec2 c0 = start - floor(start / size) * size;
+    vec2 dc = offset * size;
     // The tile the walk is in, as the cell-space position of its cell (0, 0).
     float tile_x = 0.0f;
     float tile_y = 0.0f;
@@ -228,24 +233,14 @@ bool maxmip_walk(BakedData baked, vec2 c0, vec2 dc, float z0, float dz, bool lig
     return false;
 }
 
-// uv in cell space, moved by whole tiles into the first one (the field tiles, so nothing
-// changes); answers are made from the caller's unwrapped uv.
-vec2 maxmip_cell_start(BakedData baked, vec2 uv) {
-    vec2 size = vec2(float(baked.maxmip.params.width), float(baked.maxmip.params.height));
-    vec2 start = uv * size - 0.5f;
-    return start - floor(start / size) * size;
-}
-
 // The view ray from the top of the shell at uv (t = 0, height 1) to its bottom (t = 1, height
 // 0), as in the other searches: uv + t F, F = full_depth_offset.
 TraceResult trace_maxmip(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                          TechniqueParams p) {
     int fetches = 0;
-    vec2 size = vec2(float(baked.maxmip.params.width), float(baked.maxmip.params.height));
     vec2 offset = full_depth_offset(safe_view(view_ts), p.depth_scale);
     float t;
-    maxmip_walk(baked, maxmip_cell_start(baked, uv), offset * size, 1.0f, -1.0f, false, t,
-                fetches);
+    maxmip_walk(baked, uv, offset, 1.0f, -1.0f, false, t, fetches);
     return trace_result(uv + offset * t, 1.0f - t, fetches);
 }
 
@@ -261,13 +256,11 @@ bool maxmip_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3
     if (light_ts.z <= 0.0f) {
         return true;
     }
-    float above = hit.height < 1.0f ? 1.0f - max(hit.height, 0.0f) : 0.0f;
+    float above = shell_above(hit.height);
     if (above <= 0.0f) {
         return false;  // at the top of the shell nothing rises above the light ray
     }
-    vec2 size = vec2(float(baked.maxmip.params.width), float(baked.maxmip.params.height));
     vec2 climb = -full_depth_offset(safe_view(light_ts), p.depth_scale) * above;
     float t;
-    return maxmip_walk(baked, maxmip_cell_start(baked, hit.uv), climb * size, 1.0f - above, above,
-                       true, t, fetches);
+    return maxmip_walk(baked, hit.uv, climb, 1.0f - above, above, true, t, fetches);
 }
