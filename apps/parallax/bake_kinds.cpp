@@ -135,6 +135,12 @@ const BakeKindCommand kCommands[] = {
      "bilinear cell its largest corner and the widest cone the bilinear field never enters, "
      "exact, tiling, by a branch-and-bound over the max pyramid; one map serves every depth scale",
      false, add_no_flags},
+    {DataKind::relaxed_cone,
+     "Bake the relaxed cone map that relaxed-cone steps through (Policarpo & Oliveira 2007): per "
+     "bilinear cell its largest corner and the widest cone inside which no ray from above the cell "
+     "comes out of the bilinear field, tiling, never wider than exact, by the cone map's "
+     "branch-and-bound; one map serves every depth scale",
+     false, add_no_flags},
 };
 
 }  // namespace

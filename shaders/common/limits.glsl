@@ -33,6 +33,10 @@ const int MAXMIP_START_LEVEL = 3;
 // the ray meets or passes, on to the next cell. Every step leaves its cell, so 1024 steps cover
 // a run of at least 1024 cells (a 512² material at depth 0.05 seen from 5° runs 290).
 const int MAX_CONE_STEPS = 1024;
+// The most halvings of relaxed-cone's jump that holds the crossing (techniques/relaxed_cone.glsl),
+// one read each: each halves the jump until it is at most a cell long, and a jump is at most the
+// ray's whole run, so 24 serve runs of up to 2^24 cells.
+const int MAX_RELAXED_HALVINGS = 24;
 // How far (in heights: fractions of the shell's depth) the light ray of maxmip's shadow test must
 // dip below the field to count: it starts on the surface, where float rounding of its position
 // (about 3e-5 of a texel on a 512² material, times slopes of up to a height per texel) puts it a

@@ -9,4 +9,5 @@ struct BakedData {
     DistanceVolume distance;
     MaxPyramid maxmip;
     ConeMap cone;
+    ConeMap relaxed_cone;  // the same layout, relaxed cones (bake/relaxed_cone_map.hpp)
 };

@@ -8,11 +8,12 @@
 // The ray c(t) = c0 + t dc in cell space (data/max_pyramid.glsl), height z(t) = 1 - t, runs from
 // the top of the shell (t = 0) to its bottom (t = 1). Each step stands at t in one cell and reads
 // the cell's cone for the ray's quadrant (data/cone_map.glsl): apex at the cell's largest corner
-// m, r cells per unit of height. Where the ray is above m, every point of it up to where it leaves the cone (cone_exit:
-// its max-norm distance from the cell, which grows from the cell's faces on, reaches r times its
-// height above m) lies inside the cone, so it meets no field there: the ray jumps to that point
-// when it lies beyond the cell (always, if the ray is still above m where it leaves the cell). Otherwise (the ray at or below m, or a cone too narrow to leave the cell), one more
-// read gives the cell's four corners (the max pyramid's level 0) and the ray meets the cell's
+// m, r cells per unit of height. Where the ray is above m, every point of it up to where it leaves
+// the cone (cone_exit: its max-norm distance from the cell, which grows from the cell's faces on,
+// reaches r times its height above m) lies inside the cone, so it meets no field there: the ray
+// jumps to that point when it lies beyond the cell (always, if the ray is still above m where it
+// leaves the cell). Otherwise (the ray at or below m, or a cone too narrow to leave the cell), one
+// more read gives the cell's four corners (the max pyramid's level 0) and the ray meets the cell's
 // patch exactly: the quadratic of bilinear_patch_hit (techniques/maxmip.glsl); none, on to the
 // next cell. A cone that did not leave its cell means the ray runs close to the field, where the
 // next cells' cones are short too, so from there the trace walks: it tests cells one by one,
@@ -20,7 +21,9 @@
 // fewer reads than reading every cell's cone first, docs/techniques/cone.md). So every step
 // leaves the cell it read, and the trace ends: at a hit, at t = 1, or after MAX_CONE_STEPS cells
 // (a ray over more than 512 cells: views within a degree or two of grazing on large shells), at
-// the point reached, which lies above the surface.
+// the point reached, which lies above the surface. `relaxed-cone` (techniques/relaxed_cone.glsl)
+// runs the same trace, trace_cone_map, over relaxed cones, with one more rule for a jump that
+// ends under the field.
 // height_lod is not read: the cones and corners are level 0's.
 
 // The cell of the cone map that the point c (cell space, any tile) lies in: its index in the
@@ -46,8 +49,35 @@ float cone_exit(float t, float t_m, float exit_x, float exit_y, vec2 speed, floa
     return t_cone;
 }
 
-TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
-                       TechniqueParams p) {
+// relaxed-cone's end (techniques/relaxed_cone.glsl): the start of a piece at most a cell long
+// (along each axis) of the jump [a, b] that holds its crossing: the ray is above the field at a
+// and at or under it at b, and crosses it once between.
+float halve_relaxed_jump(BakedData baked, vec2 c0, vec2 dc, vec2 size, float a, float b,
+                         INOUT(int) fetches) {
+    float cells_per_t = max(abs(dc.x), abs(dc.y));
+    for (int k = 0; k < MAX_RELAXED_HALVINGS && cells_per_t * (b - a) > 1.0f; ++k) {
+        float mid = 0.5f * (a + b);
+        vec2 c = c0 + dc * mid;
+        ivec2 cell;
+        vec2 tile;
+        locate_cell(c, size, cell, tile);
+        vec4 corners = texelFetch(baked.maxmip.pyramid, cell, 0);
+        fetches += 1;
+        vec2 f = clamp(c - tile - vec2(cell), vec2(0.0f), vec2(1.0f));
+        float h = mix(mix(corners.r, corners.g, f.x), mix(corners.b, corners.a, f.x), f.y);
+        if (1.0f - mid > h) {
+            a = mid;
+        } else {
+            b = mid;
+        }
+    }
+    return a;
+}
+
+// The trace of both: `cones` is baked.cone or baked.relaxed_cone, `relaxed` says which (a relaxed
+// jump may end under the field, then halve_relaxed_jump finds its crossing).
+TraceResult trace_cone_map(BakedData baked, ConeMap cones, bool relaxed, vec2 uv, vec3 view_ts,
+                           TechniqueParams p) {
     int fetches = 0;
     vec2 offset = full_depth_offset(safe_view(view_ts), p.depth_scale);
     int width = baked.maxmip.params.width;
@@ -62,7 +92,9 @@ TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_t
     vec2 tile;
     locate_cell(c0, size, cell, tile);
     float t = 0.0f;
+    float jump_start = -1.0f;  // relaxed: where the jump that brought the ray here began; -1: none
     bool walking = false;  // testing cells one by one, without reading their cones
+    bool halved = false;  // relaxed: the crossing was found; walk to it, no more cones
     for (int i = 0; i < MAX_CONE_STEPS; ++i) {
         vec2 lo = tile + vec2(cell);
         float exit_x = axis_exit(c0.x, dc.x, lo.x, lo.x + 1.0f);
@@ -70,18 +102,20 @@ TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_t
         float t_exit = min(min(exit_x, exit_y), 1.0f);
         bool jumped = false;
         if (!walking) {
-            vec4 cone = texelFetch(baked.cone.cones, cell + cone_rows, 0);
+            vec4 cone = texelFetch(cones.cones, cell + cone_rows, 0);
             fetches += 1;
             float above = (1.0f - t) - cone.r;
             if (above > 0.0f) {
                 float ratio = towards_plus_x ? cone.b : cone.g;
                 float t_cone = cone_exit(t, t + above, exit_x, exit_y, abs(dc), ratio);
                 if (t_cone > t_exit) {
+                    float from = t;
                     t = t_cone;
-                    ivec2 from = cell;
+                    ivec2 from_cell = cell;
                     vec2 from_tile = tile;
                     locate_cell(c0 + dc * t, size, cell, tile);
-                    if (cell != from || tile != from_tile) {
+                    if (cell != from_cell || tile != from_tile) {
+                        jump_start = relaxed ? from : -1.0f;
                         continue;
                     }
                     // Float rounding left the landing point on the cell's own face (it would
@@ -93,11 +127,26 @@ TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_t
         if (!jumped) {
             vec4 corners = texelFetch(baked.maxmip.pyramid, cell, 0);
             fetches += 1;
-            // After a cone read that did not leave its cell, walk; a walk ends in a cell the ray
-            // entered above its largest corner, where a cone may reach far again.
-            bool clear = (1.0f - t) > max(max(corners.r, corners.g), max(corners.b, corners.a));
-            walking = !(walking && clear);
             vec2 enter = clamp(c0 + dc * t - lo, vec2(0.0f), vec2(1.0f));
+            // A relaxed jump that ended here, at or below this cell's largest corner, and under
+            // the field: the one crossing lies on the jump.
+            float f1;
+            float f2;
+            bool under = jump_start >= 0.0f &&
+                         patch_gap(corners, enter, dc, 1.0f - t, -1.0f, f1, f2) <= 0.0f;
+            if (under) {
+                t = halve_relaxed_jump(baked, c0, dc, size, jump_start, t, fetches);
+                locate_cell(c0 + dc * t, size, cell, tile);
+                jump_start = -1.0f;
+                walking = true;
+                halved = true;
+                continue;
+            }
+            // After a cone read that did not leave its cell, walk; a walk ends in a cell the ray
+            // entered above its largest corner, where a cone may reach far again (not after a
+            // halving: the hit is a cell or two ahead).
+            bool clear = (1.0f - t) > max(max(corners.r, corners.g), max(corners.b, corners.a));
+            walking = halved || !(walking && clear);
             float tau =
                 bilinear_patch_hit(corners, enter, dc, 1.0f - t, -1.0f, max(t_exit - t, 0.0f));
             if (tau >= 0.0f) {
@@ -105,6 +154,7 @@ TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_t
                 break;
             }
         }
+        jump_start = -1.0f;
         if (t_exit >= 1.0f) {
             t = 1.0f;
             break;
@@ -119,4 +169,9 @@ TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_t
         }
     }
     return trace_result(uv + offset * t, 1.0f - t, fetches);
+}
+
+TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
+                       TechniqueParams p) {
+    return trace_cone_map(baked, baked.cone, false, uv, view_ts, p);
 }

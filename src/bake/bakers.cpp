@@ -98,22 +98,26 @@ std::filesystem::path max_pyramid_cache(const Scene& scene, const BakeSettings& 
     return max_pyramid_cache_file(scene);
 }
 
+// Both cone maps (kind cone and relaxed_cone) share their file, cache and textures.
+template <DataKind kKind>
 std::shared_ptr<const BakedTextures> cone_map_source(const Scene& scene, const BakeSettings& s) {
-    return cone_map_for_scene(scene, s.table_files[std::size_t(DataKind::cone)], s.log);
+    return cone_map_for_scene(kKind, scene, s.table_files[std::size_t(kKind)], s.log);
 }
 
+template <DataKind kKind>
 std::string cone_map_bake_to_file(const Scene& scene, const BakeSettings& s,
                                   const std::filesystem::path& file) {
     double seconds = 0.0;
-    const ConeMap map = bake_scene_cone_map(scene, s.log, &seconds);
-    write_cone_map_file(file, map, scene.material.hash, /*overwrite=*/true);
-    return fmt::format("cone: {}, {} x {} cells in {:.2f} s, {:.2f} MB", scene.material.name,
-                       map.width, map.height, seconds,
+    const ConeMap map = bake_scene_cone_map(kKind, scene, s.log, &seconds);
+    write_cone_map_file(file, map, scene.material.hash, /*overwrite=*/true, kKind);
+    return fmt::format("{}: {}, {} x {} cells in {:.2f} s, {:.2f} MB", data_kind_info(kKind).name,
+                       scene.material.name, map.width, map.height, seconds,
                        double(kConeCellFileBytes * map.cells.size()) / 1e6);
 }
 
+template <DataKind kKind>
 std::filesystem::path cone_map_cache(const Scene& scene, const BakeSettings& /*s*/) {
-    return cone_map_cache_file(scene);
+    return cone_map_cache_file(kKind, scene);
 }
 
 constexpr BakerInfo kBakers[] = {
@@ -122,7 +126,10 @@ constexpr BakerInfo kBakers[] = {
      true},
     {DataKind::maxmip, max_pyramid_source, material_only, max_pyramid_bake_to_file,
      max_pyramid_cache, true},
-    {DataKind::cone, cone_map_source, material_only, cone_map_bake_to_file, cone_map_cache, true},
+    {DataKind::cone, cone_map_source<DataKind::cone>, material_only,
+     cone_map_bake_to_file<DataKind::cone>, cone_map_cache<DataKind::cone>, true},
+    {DataKind::relaxed_cone, cone_map_source<DataKind::relaxed_cone>, material_only,
+     cone_map_bake_to_file<DataKind::relaxed_cone>, cone_map_cache<DataKind::relaxed_cone>, true},
 };
 static_assert(std::size(kBakers) == kDataKindCount, "one baker per DataKind");
 

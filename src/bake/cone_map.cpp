@@ -4,9 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <mutex>
 
-#include <tbb/parallel_for.h>
+#include "bake/cone_search.hpp"
 
 namespace parallax {
 namespace {
@@ -116,27 +115,30 @@ double edge_ratio(const Patch& p, double s0, double u0, double s1, double u1, do
 
 }  // namespace
 
-double patch_cone_ratio(glm::vec4 corners, glm::ivec2 offset, double apex, double ceiling) {
-    const double highest = std::max(std::max(corners.r, corners.g), std::max(corners.b, corners.a));
-    if (highest <= apex) {
-        return ceiling;
-    }
+double patch_cone_ratio_over(glm::vec4 corners, glm::ivec2 offset, double apex, glm::dvec2 lo,
+                             glm::dvec2 hi, double ceiling) {
     Patch p;
     p.h00 = corners.r;
     p.h10 = corners.g;
     p.h01 = corners.b;
     p.twist = double(corners.r) - corners.g - corners.b + corners.a;
+    // A bilinear function's largest value over a rectangle is at one of its corners.
+    const double highest = std::max(std::max(p.height(lo.x, lo.y), p.height(hi.x, lo.y)),
+                                    std::max(p.height(lo.x, hi.y), p.height(hi.x, hi.y)));
+    if (highest <= apex) {
+        return ceiling;
+    }
     p.gap_x = axis_gap(offset.x);
     p.gap_y = axis_gap(offset.y);
     p.apex = apex;
     p.rise = highest - apex;
     double best = ceiling;
-    best = edge_ratio(p, 0, 0, 1, 0, best);
-    best = edge_ratio(p, 0, 1, 1, 1, best);
-    best = edge_ratio(p, 0, 0, 0, 1, best);
-    best = edge_ratio(p, 1, 0, 1, 1, best);
+    best = edge_ratio(p, lo.x, lo.y, hi.x, lo.y, best);
+    best = edge_ratio(p, lo.x, hi.y, hi.x, hi.y, best);
+    best = edge_ratio(p, lo.x, lo.y, lo.x, hi.y, best);
+    best = edge_ratio(p, hi.x, lo.y, hi.x, hi.y, best);
     // The line where the two axes' distances are equal, b_x s - b_y u = a_y - a_x, clipped to
-    // the square: its points on the square's edges, in order along it.
+    // the rectangle: its points on the rectangle's edges, in order along it.
     const AxisGap gx = p.gap_x;
     const AxisGap gy = p.gap_y;
     if (gx.b != 0.0 || gy.b != 0.0) {
@@ -144,200 +146,61 @@ double patch_cone_ratio(glm::vec4 corners, glm::ivec2 offset, double apex, doubl
         int count = 0;
         const double k = gy.a - gx.a;
         if (gx.b != 0.0) {
-            for (const double u : {0.0, 1.0}) {  // s where the line crosses u = 0 and u = 1
+            for (const double u : {lo.y, hi.y}) {  // s where the line crosses u = lo.y and hi.y
                 const double s = (k + gy.b * u) / gx.b;
-                if (s >= 0.0 && s <= 1.0) {
+                if (s >= lo.x && s <= hi.x) {
                     ends[std::size_t(count++)] = {s, u};
                 }
             }
         }
         if (gy.b != 0.0) {
-            for (const double s : {0.0, 1.0}) {
+            for (const double s : {lo.x, hi.x}) {
                 const double u = (gx.b * s - k) / gy.b;
-                if (u >= 0.0 && u <= 1.0) {
+                if (u >= lo.y && u <= hi.y) {
                     ends[std::size_t(count++)] = {s, u};
                 }
             }
         }
         if (count >= 2) {
-            const auto [lo, hi] = std::minmax_element(
+            const auto [first, last] = std::minmax_element(
                 ends.begin(), ends.begin() + count, [](const glm::dvec2& a, const glm::dvec2& b) {
                     return a.x + a.y < b.x + b.y || (a.x + a.y == b.x + b.y && a.x < b.x);
                 });
-            best = segment_ratio(p, lo->x, lo->y, hi->x, hi->y, best);
+            best = segment_ratio(p, first->x, first->y, last->x, last->y, best);
         }
     }
     return best;
 }
 
+double patch_cone_ratio(glm::vec4 corners, glm::ivec2 offset, double apex, double ceiling) {
+    return patch_cone_ratio_over(corners, offset, apex, {0.0, 0.0}, {1.0, 1.0}, ceiling);
+}
+
 namespace {
 
-// A node of the max pyramid in one of the tiles around C: level, index, and the cell-space
-// position of its tile's first cell.
-struct Node {
-    int level;
-    int x;
-    int y;
-    int tile_x;
-    int tile_y;
-    int quadrants;  // bit q: rays of quadrant q can reach a cell of it (quadrants_meeting)
-};
-
-class ConeSearch {
-  public:
-    explicit ConeSearch(const MaxPyramid& p) : p_(p) {
-        top_ = p.top_level == 0 ? level0_max(0, 0) : p.maxima.back().front();
-        shorter_side_ = std::min(p.width, p.height);
-        queue_.reserve(64 * std::size_t(p.top_level + 1));
-    }
-
-    ConeCell cell(int i, int j) {
-        ConeCell out;
-        out.apex = level0_max(i, j);
-        if (top_ <= out.apex) {
-            out.ratios = glm::vec4(kUnboundedConeRatio);
-            return out;
-        }
-        best_.fill(double(shorter_side_ - 1) / (double(top_) - out.apex));
-        i_ = i;
-        j_ = j;
-        apex_ = out.apex;
-        queue_.clear();
-        for (int ty = -1; ty <= 1; ++ty) {
-            for (int tx = -1; tx <= 1; ++tx) {
-                push_if_useful({p_.top_level, 0, 0, tx * p_.width, ty * p_.height, 0});
-            }
-        }
-        sort_from(0);
-        while (!queue_.empty()) {
-            const Node n = queue_.back().second;
-            const double bound = queue_.back().first;
-            queue_.pop_back();
-            if (bound >= loosest(n.quadrants)) {
-                continue;  // the bests fell since it was pushed
-            }
-            if (n.level == 0) {
-                const glm::vec4 corners =
-                    p_.corners[std::size_t(n.y) * std::size_t(p_.width) + std::size_t(n.x)];
-                const double ratio = patch_cone_ratio(
-                    corners, {n.tile_x + n.x - i, n.tile_y + n.y - j}, apex_, loosest(n.quadrants));
-                for (int q = 0; q < 4; ++q) {
-                    if ((n.quadrants & (1 << q)) != 0) {
-                        best_[std::size_t(q)] = std::min(best_[std::size_t(q)], ratio);
-                    }
-                }
-                continue;
-            }
-            const std::size_t first = queue_.size();
-            for (int cy = 2 * n.y; cy < std::min(2 * n.y + 2, p_.nodes_y(n.level - 1)); ++cy) {
-                for (int cx = 2 * n.x; cx < std::min(2 * n.x + 2, p_.nodes_x(n.level - 1)); ++cx) {
-                    push_if_useful({n.level - 1, cx, cy, n.tile_x, n.tile_y, 0});
-                }
-            }
-            sort_from(first);
-        }
-        // Rounded down: a float ratio never exceeds the exact one.
-        for (int q = 0; q < 4; ++q) {
-            const double best = best_[std::size_t(q)];
-            float r = float(best);
-            if (double(r) > best) {
-                r = std::nextafter(r, 0.0f);
-            }
-            out.ratios[q] = r;
-        }
-        return out;
-    }
-
-  private:
-    // Orders the nodes pushed since `first` so that the lowest bound is searched first.
-    void sort_from(std::size_t first) {
-        std::sort(queue_.begin() + std::ptrdiff_t(first), queue_.end(),
-                  [](const auto& a, const auto& b) { return a.first > b.first; });
-    }
-
-    float level0_max(int x, int y) const {
-        const glm::vec4 c = p_.corners[std::size_t(y) * std::size_t(p_.width) + std::size_t(x)];
-        return std::max(std::max(c.r, c.g), std::max(c.b, c.a));
-    }
-
-    // The quadrants (bit q) whose rays can reach some cell of [lo_x, hi_x) x [lo_y, hi_y) from
-    // C: a ray of quadrant q = qx + 2 qy only moves to cells at offsets >= 0 along x when qx = 1,
-    // <= 0 when qx = 0, and likewise along y.
-    int quadrants_meeting(int lo_x, int hi_x, int lo_y, int hi_y) const {
-        const bool minus_x = lo_x <= i_;
-        const bool plus_x = hi_x > i_;
-        const bool minus_y = lo_y <= j_;
-        const bool plus_y = hi_y > j_;
-        return (minus_x && minus_y ? 1 : 0) | (plus_x && minus_y ? 2 : 0) |
-               (minus_x && plus_y ? 4 : 0) | (plus_x && plus_y ? 8 : 0);
-    }
-
-    // The largest best ratio so far among those quadrants: a node that cannot go below it
-    // lowers none of them.
-    double loosest(int quadrants) const {
-        double r = -1.0;
-        for (int q = 0; q < 4; ++q) {
-            if ((quadrants & (1 << q)) != 0) {
-                r = std::max(r, best_[std::size_t(q)]);
-            }
-        }
-        return r;
-    }
-
-    // A lower bound on the ratio over the node: its distance from C over its rise above the apex.
-    void push_if_useful(Node n) {
-        const float node_max =
-            n.level == 0
-                ? level0_max(n.x, n.y)
-                : p_.maxima[std::size_t(n.level - 1)]
-                           [std::size_t(n.y) * std::size_t(p_.nodes_x(n.level)) + std::size_t(n.x)];
-        if (node_max <= apex_) {
-            return;
-        }
-        const int side = 1 << n.level;
-        const int lo_x = n.tile_x + n.x * side;
-        const int hi_x = n.tile_x + std::min((n.x + 1) * side, p_.width);
-        const int lo_y = n.tile_y + n.y * side;
-        const int hi_y = n.tile_y + std::min((n.y + 1) * side, p_.height);
-        n.quadrants = quadrants_meeting(lo_x, hi_x, lo_y, hi_y);
-        const int gap = std::max(std::max(std::max(lo_x - (i_ + 1), i_ - hi_x), 0),
-                                 std::max(std::max(lo_y - (j_ + 1), j_ - hi_y), 0));
-        const double bound = double(gap) / (double(node_max) - apex_);
-        if (bound < loosest(n.quadrants)) {
-            queue_.push_back({bound, n});
+// Nothing of the patch may lie inside the cone: every quadrant whose rays reach it takes the
+// patch's least ratio, the same for all of them.
+void never_entered(glm::vec4 corners, glm::ivec2 offset, int quadrants, double apex,
+                   std::array<double, 4>& best) {
+    double loosest = 0.0;
+    for (int q = 0; q < 4; ++q) {
+        if ((quadrants & (1 << q)) != 0) {
+            loosest = std::max(loosest, best[std::size_t(q)]);
         }
     }
-
-    const MaxPyramid& p_;
-    float top_ = 0.0f;
-    int shorter_side_ = 1;
-    int i_ = 0;
-    int j_ = 0;
-    double apex_ = 0.0;
-    std::array<double, 4> best_{};  // per quadrant
-    std::vector<std::pair<double, Node>> queue_;
-};
+    const double ratio = patch_cone_ratio(corners, offset, apex, loosest);
+    for (int q = 0; q < 4; ++q) {
+        if ((quadrants & (1 << q)) != 0) {
+            best[std::size_t(q)] = std::min(best[std::size_t(q)], ratio);
+        }
+    }
+}
 
 }  // namespace
 
 ConeMap bake_cone_map(const MaxPyramid& pyramid, const ConeBakeOptions& options) {
-    ConeMap map;
-    map.width = pyramid.width;
-    map.height = pyramid.height;
-    map.cells.resize(std::size_t(map.width) * std::size_t(map.height));
-    std::mutex progress_lock;
-    int done = 0;
-    tbb::parallel_for(0, map.height, [&](int j) {
-        ConeSearch search(pyramid);
-        for (int i = 0; i < map.width; ++i) {
-            map.cells[std::size_t(j) * std::size_t(map.width) + std::size_t(i)] = search.cell(i, j);
-        }
-        if (options.progress) {
-            const std::lock_guard lock(progress_lock);
-            options.progress(double(++done) / double(map.height));
-        }
-    });
-    return map;
+    return search_cone_map(pyramid, {&pyramid, &pyramid, &pyramid, &pyramid}, never_entered,
+                           options);
 }
 
 }  // namespace parallax

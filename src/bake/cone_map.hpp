@@ -70,6 +70,12 @@ inline constexpr float kUnboundedConeRatio = 1e6f;
 double patch_cone_ratio(glm::vec4 corners, glm::ivec2 offset, double apex,
                         double ceiling = std::numeric_limits<double>::infinity());
 
+// The same over the part [lo.x, hi.x] x [lo.y, hi.y] of the patch (its coordinates in [0, 1]):
+// the relaxed bake (relaxed_cone_map.hpp) bounds pieces of a patch with it.
+double patch_cone_ratio_over(glm::vec4 corners, glm::ivec2 offset, double apex, glm::dvec2 lo,
+                             glm::dvec2 hi,
+                             double ceiling = std::numeric_limits<double>::infinity());
+
 struct ConeBakeOptions {
     std::function<void(double)> progress;  // fraction done, from the baking threads in turn
 };

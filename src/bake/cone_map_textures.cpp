@@ -13,7 +13,7 @@ std::vector<BakedUniform> ConeMapTextures::uniforms() const {
 }
 
 void ConeMapTextures::attach(shader::BakedData& data) const {
-    data.cone = {{&cones}};
+    (data_kind == DataKind::relaxed_cone ? data.relaxed_cone : data.cone) = {{&cones}};
 }
 
 nlohmann::json ConeMapTextures::describe() const {
@@ -21,8 +21,10 @@ nlohmann::json ConeMapTextures::describe() const {
     return {{"width", level.width}, {"height", level.height / 2}, {"material_hash", material_hash}};
 }
 
-ConeMapTextures make_cone_map_textures(const ConeMap& map, std::uint64_t material_hash) {
+ConeMapTextures make_cone_map_textures(const ConeMap& map, std::uint64_t material_hash,
+                                       DataKind kind) {
     ConeMapTextures out;
+    out.data_kind = kind;
     out.material_hash = material_hash;
     out.cones.wrap = Wrap::repeat;
     out.cones.filter = Filter::nearest;

@@ -40,6 +40,11 @@ MaxPyramid bake_max_pyramid(const Texture2D& material) {
                 glm::vec4(h(x, y), h(x + 1, y), h(x, y + 1), h(x + 1, y + 1));
         }
     }
+    build_max_levels(p);
+    return p;
+}
+
+void build_max_levels(MaxPyramid& p) {
     // Level k's node (x, y) is the max over its children (2x + i, 2y + j) of level k - 1 that
     // exist (i, j in {0, 1}); level 0's "maximum" is the cell's largest corner.
     const auto level0_max = [&](int x, int y) {
@@ -68,7 +73,6 @@ MaxPyramid bake_max_pyramid(const Texture2D& material) {
             }
         }
     }
-    return p;
 }
 
 }  // namespace parallax

@@ -41,4 +41,8 @@ int max_pyramid_top_level(int width, int height);
 // with a side above kMaxPyramidSide.
 MaxPyramid bake_max_pyramid(const Texture2D& material);
 
+// Fills p.maxima (levels 1 to top_level) from p.corners: the relaxed cone bake builds pyramids
+// over some cells' corners only (relaxed_cone_map.cpp).
+void build_max_levels(MaxPyramid& p);
+
 }  // namespace parallax

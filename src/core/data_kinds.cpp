@@ -20,6 +20,10 @@ constexpr DataKindInfo kDataKinds[] = {
      "cone map of the bilinear height field: per cell its largest corner and widest empty cone "
      "(Dummer 2006, robust as in Bán et al. 2024)",
      ".pxcone", "cone_map", 6},
+    {DataKind::relaxed_cone, "relaxed-cone", "relaxed_cone",
+     "relaxed cone map of the bilinear height field: per cell its largest corner and widest cone "
+     "no ray leaves the field in (Policarpo & Oliveira 2007, exact for the bilinear field)",
+     ".pxrcone", "relaxed_cone_map", 7},
 };
 static_assert(std::size(kDataKinds) == kDataKindCount, "one row per DataKind");
 

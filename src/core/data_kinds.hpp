@@ -17,8 +17,9 @@ enum class DataKind {
     distance,  // distance volume over (u, v, height) for sphere tracing: src/bake/distance_*.cpp
     maxmip,    // max pyramid of the bilinear height field: src/bake/max_pyramid*.cpp
     cone,  // per bilinear cell, its largest corner and widest empty cone: src/bake/cone_map*.cpp
+    relaxed_cone,  // the same with relaxed cones: src/bake/relaxed_cone_map.cpp, cone_map_*.cpp
 };
-inline constexpr int kDataKindCount = 4;
+inline constexpr int kDataKindCount = 5;
 
 // The kinds a technique reads, one bit per DataKind.
 using DataKinds = std::uint32_t;

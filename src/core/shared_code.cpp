@@ -66,6 +66,13 @@ constexpr TechniqueInfo kTechniques[] = {
      "Dummer 2006; Bán et al. 2024", true, true, true,
      data_kind_bit(DataKind::maxmip) | data_kind_bit(DataKind::cone), HeightSearch::none, "maxmip",
      "maxmip_in_shadow", trace_cone, maxmip_in_shadow},
+    {Technique::relaxed_cone, "relaxed-cone", "trace_relaxed_cone",
+     "relaxed cone map + max pyramid",
+     "step through cones a ray crosses the field in at most once; halve the step that crossed, "
+     "then the exact hit on the cell's patch",
+     "Policarpo & Oliveira 2007; Bán et al. 2024", true, true, true,
+     data_kind_bit(DataKind::maxmip) | data_kind_bit(DataKind::relaxed_cone), HeightSearch::none,
+     "maxmip", "maxmip_in_shadow", trace_relaxed_cone, maxmip_in_shadow},
     {Technique::vdm, "vdm", "trace_vdm", "VDM table",
      "look the hit up in a baked 5D table d(u,v,theta,phi,c); no hit = silhouette",
      "Wang et al. 2003", true, true, true, data_kind_bit(DataKind::vdm), HeightSearch::none, "vdm",

@@ -37,6 +37,7 @@ enum class Technique {
     sphere_trace,
     maxmip,
     cone,
+    relaxed_cone,
     vdm,
     truth
 };

@@ -21,6 +21,7 @@
 #include "bake/max_pyramid.hpp"
 #include "core/error.hpp"
 #include "core/half_float.hpp"
+#include "support/cone_fields.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 #include "support/text_file.hpp"
@@ -28,61 +29,14 @@
 namespace parallax {
 namespace {
 
+using testing::cap_of;
+using testing::distance_to_cell;
+using testing::field;
+using testing::heights_texture;
+using testing::random_field;
+using testing::reaches;
+
 constexpr std::uint64_t kHash = 0x0123456789abcdefull;
-
-// Row-major heights of a width x height material (texel (x, y) at index y width + x).
-Texture2D heights_texture(int width, int height, const std::vector<float>& heights) {
-    TextureLevel level{width, height, {}};
-    for (float h : heights) {
-        level.texels.push_back(glm::vec4(0.0f, 0.0f, 0.0f, h));
-    }
-    Texture2D t;
-    t.levels.push_back(level);
-    return t;
-}
-
-// Noise, or (levels > 0) heights on `levels` + 1 steps: plateaus, one-texel walls and cliffs.
-Texture2D random_field(int width, int height, unsigned seed, int levels = 0) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    std::vector<float> h(std::size_t(width * height));
-    for (float& v : h) {
-        v = levels > 0 ? float(int(unit(rng) * float(levels + 1))) / float(levels) : unit(rng);
-        v = std::min(v, 1.0f);
-    }
-    return heights_texture(width, height, h);
-}
-
-// The bilinear field at cell-space point (x, y) of the plane, wrapped, in double; at a cell's far
-// edge the next cell's patch gives the same value.
-double field(const MaxPyramid& p, double x, double y) {
-    const double fx = std::floor(x), fy = std::floor(y);
-    const int i = int(fx - std::floor(fx / p.width) * p.width);
-    const int j = int(fy - std::floor(fy / p.height) * p.height);
-    const glm::vec4 c = p.corners[std::size_t(j * p.width + i)];
-    const double s = x - fx, u = y - fy;
-    return (1 - s) * (1 - u) * c.r + s * (1 - u) * c.g + (1 - s) * u * c.b + s * u * c.a;
-}
-
-double distance_to_cell(int i, int j, double x, double y) {
-    return std::max(std::max({0.0, x - (i + 1), i - x}), std::max({0.0, y - (j + 1), j - y}));
-}
-
-// Whether a ray of quadrant q (ray_quadrant) can reach the cell at offset (dx, dy) from C.
-bool reaches(int q, int dx, int dy) {
-    return ((q & 1) != 0 ? dx >= 0 : dx <= 0) && ((q & 2) != 0 ? dy >= 0 : dy <= 0);
-}
-
-// The bake's cap on a cell's ratios; +infinity where nothing rises above the apex (the bake
-// stores kUnboundedConeRatio there).
-double cap_of(const MaxPyramid& p, float apex) {
-    const float top =
-        p.top_level == 0
-            ? std::max({p.corners[0].r, p.corners[0].g, p.corners[0].b, p.corners[0].a})
-            : p.maxima.back()[0];
-    return top > apex ? double(std::min(p.width, p.height) - 1) / (double(top) - apex)
-                      : std::numeric_limits<double>::infinity();
-}
 
 // The test: no sampled point of the field that a ray of a quadrant can reach lies inside
 // that quadrant's cone (the cones are conservative), and the least sampled ratio is at most
@@ -220,21 +174,10 @@ TEST(ConeMap, SearchEqualsEveryPatchOfTheTiles) {
                         EXPECT_EQ(cone.ratios[q], kUnboundedConeRatio);
                         continue;
                     }
-                    double best = cap;
-                    for (int y = -h; y < 2 * h; ++y) {
-                        for (int x = -w; x < 2 * w; ++x) {
-                            if (!reaches(q, x - i, y - j)) {
-                                continue;
-                            }
-                            const int ci = ((x % w) + w) % w, cj = ((y % h) + h) % h;
-                            best = patch_cone_ratio(p.corners[std::size_t(cj * w + ci)],
-                                                    {x - i, y - j}, cone.apex, best);
-                        }
-                    }
-                    float expected = float(best);
-                    if (double(expected) > best) {
-                        expected = std::nextafter(expected, 0.0f);
-                    }
+                    const float expected = testing::least_over_the_tiles(
+                        p, i, j, q, cap, [&](glm::vec4 corners, glm::ivec2 offset, double best) {
+                            return patch_cone_ratio(corners, offset, cone.apex, best);
+                        });
                     EXPECT_EQ(cone.ratios[q], expected)
                         << w << "x" << h << " cell " << i << "," << j << " quadrant " << q;
                 }

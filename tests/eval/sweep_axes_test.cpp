@@ -42,6 +42,8 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "maxmip shadows",
                                                "cone",
                                                "cone shadows",
+                                               "relaxed-cone",
+                                               "relaxed-cone shadows",
                                                "vdm",
                                                "vdm shadows"};
     EXPECT_EQ(names, expected);

@@ -1,5 +1,5 @@
 // Fuzzes the readers of the baked-data files that share baked_file.cpp's frame: the distance
-// volume file, the max pyramid file and the cone map file (their headers' fields, sizes and
+// volume file, the max pyramid file and both cone map files (their headers' fields, sizes and
 // payload decoding). The first 8 bytes pick the reader by magic. As for the VDM target, both
 // checksums are rewritten to match the bytes before the input is written (offsets: the last 16
 // bytes of each header, docs/techniques/sphere-trace.md, maxmip.md and cone.md, "File format"),
@@ -43,15 +43,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<std::uint8_t> bytes(data, data + size);
     const bool pyramid = size >= 8 && std::memcmp(data, "PLXMMIP\n", 8) == 0;
     const bool cone = size >= 8 && std::memcmp(data, "PLXCONE\n", 8) == 0;
-    fix_checksums(bytes, pyramid ? kPyramidHeaderBytes
-                         : cone  ? kConeHeaderBytes
-                                 : kDistanceHeaderBytes);
+    const bool relaxed_cone = size >= 8 && std::memcmp(data, "PLXRCON\n", 8) == 0;
+    fix_checksums(bytes, pyramid                ? kPyramidHeaderBytes
+                         : cone || relaxed_cone ? kConeHeaderBytes
+                                                : kDistanceHeaderBytes);
     const std::filesystem::path& path = file.write(bytes.data(), bytes.size());
     parallax::fuzz::ignoring_errors([&] {
         if (pyramid) {
             parallax::read_max_pyramid_file(path);
         } else if (cone) {
             parallax::read_cone_map_file(path);
+        } else if (relaxed_cone) {
+            parallax::read_cone_map_file(path, std::nullopt, parallax::DataKind::relaxed_cone);
         } else {
             parallax::read_distance_file(path);
         }

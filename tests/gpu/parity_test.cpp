@@ -84,6 +84,7 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
             scene.texture, scene.material.hash, d.depth_scale, DistanceBakeOptions{}.slices);
         testing::attach_max_pyramid(scene);
         testing::attach_cone_map(scene);
+        testing::attach_relaxed_cone_map(scene);
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
         std::vector<std::pair<Technique, bool>> runs;  // technique, shadows
         for (const TechniqueInfo& t : shader_techniques()) {

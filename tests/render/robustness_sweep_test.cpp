@@ -21,7 +21,8 @@ bool all_finite(const std::vector<float>& values) {
 TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
     // The most any technique may fetch per pixel: pom/steep take MAX_LAYERS + 1;
     // parallax-slope 1 + 5 per iteration; maxmip's walk reads at most MAX_MAXMIP_STEPS nodes,
-    // cone's trace MAX_CONE_STEPS cones and as many cells.
+    // cone's trace MAX_CONE_STEPS cones and as many cells, relaxed-cone's as many and one
+    // halving of at most MAX_RELAXED_HALVINGS reads.
     const int bound = std::max(shader::MAX_LAYERS + 1, 1 + 5 * shader::MAX_SLOPE_ITERATIONS);
     int frames = 0;
     for (const std::string& material : builtin_material_names()) {
@@ -57,7 +58,9 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
                         ASSERT_LE(f.stats.max_fetches,
                                   t.id == Technique::maxmip ? shader::MAX_MAXMIP_STEPS
                                   : t.id == Technique::cone ? 2 * shader::MAX_CONE_STEPS
-                                                            : bound)
+                                  : t.id == Technique::relaxed_cone
+                                      ? 2 * shader::MAX_CONE_STEPS + shader::MAX_RELAXED_HALVINGS
+                                      : bound)
                             << where;
                         ++frames;
                     }

@@ -29,6 +29,9 @@ inline void attach_small(DataKind kind, Scene& scene) {
         case DataKind::cone:
             attach_cone_map(scene);
             break;
+        case DataKind::relaxed_cone:
+            attach_relaxed_cone_map(scene);
+            break;
     }
 }
 

@@ -1,10 +1,11 @@
-// `cone` (shaders/techniques/cone.glsl) with its real cone map and pyramid, through
-// parallax::shader::trace as the CPU renderer calls it: its hit equals the converged search of the
-// bilinear field to 1e-4 texel on random fields, odd sizes, one-texel posts and walls, views
-// down to 2° and unwrapped uvs (support/converged_ray.hpp, the check maxmip passes too); every
-// input the robustness test gives the other techniques ends finite, on the ray, within the bound;
-// it agrees with maxmip on the built-in materials; over open floor its cones skip cells; straight
-// down it reads one cone and one cell.
+// `cone` and `relaxed-cone` (shaders/techniques/cone.glsl, relaxed_cone.glsl) with their real
+// cone maps and pyramid, through parallax::shader::trace as the CPU renderer calls it: their hit
+// equals the converged search of the bilinear field to 1e-4 texel on random fields, odd sizes,
+// one-texel posts and walls, views down to 2° and unwrapped uvs (support/converged_ray.hpp, the
+// check maxmip passes too); every input the robustness test gives the other techniques ends
+// finite, on the ray, within the bound; cone agrees with maxmip and relaxed-cone with cone on the
+// built-in materials; over open floor cone's cones skip cells; straight down both read one cone
+// and one cell.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "bake/cone_map_textures.hpp"
 #include "bake/max_pyramid.hpp"
 #include "bake/max_pyramid_textures.hpp"
+#include "bake/relaxed_cone_map.hpp"
 #include "core/procedural_common.hpp"
 #include "core/shared_code.hpp"
 #include "core/texture.hpp"
@@ -27,18 +29,22 @@ using testing::field;
 using testing::height_texture;
 using testing::view_from_angles;
 
-// The cone reads the cone map and, for the cells it tests, the max pyramid's level 0.
+// cone reads the cone map and, for the cells it tests, the max pyramid's level 0; relaxed-cone
+// the relaxed cone map and the same pyramid.
 struct Cones {
     MaxPyramidTextures pyramid;
     ConeMapTextures cones;
+    ConeMapTextures relaxed;
     BakedData baked{};
     Cones(const Cones&) = delete;  // baked points at the textures: made in place only
     explicit Cones(const Texture2D& material) {
         const parallax::MaxPyramid p = bake_max_pyramid(material);
         pyramid = make_max_pyramid_textures(p, 0);
         cones = make_cone_map_textures(bake_cone_map(p), 0);
+        relaxed = make_cone_map_textures(bake_relaxed_cone_map(p), 0, DataKind::relaxed_cone);
         pyramid.attach(baked);
         cones.attach(baked);
+        relaxed.attach(baked);
     }
 };
 
@@ -48,8 +54,10 @@ TechniqueParams params(float depth) {
     return p;
 }
 
-// At most MAX_CONE_STEPS steps of one or two reads (a cone, then the cell's corners).
+// At most MAX_CONE_STEPS steps of one or two reads (a cone, then the cell's corners); relaxed-cone
+// one halving more.
 constexpr int kMostFetches = 2 * MAX_CONE_STEPS;
+constexpr int kMostRelaxedFetches = 2 * MAX_CONE_STEPS + MAX_RELAXED_HALVINGS;
 
 // Each step leaves its cell: the bound is met only where the ray crosses more than
 // MAX_CONE_STEPS cells.
@@ -61,6 +69,17 @@ TEST(Cone, HitEqualsTheConvergedSearchOnRandomFieldsAndViews) {
 
 TEST(Cone, EveryInputEndsFiniteOnTheRayWithinTheBound) {
     testing::expect_finite_on_the_ray(Technique::cone, kMostFetches,
+                                      [](const Texture2D& m) { return Cones(m); });
+}
+
+TEST(RelaxedCone, HitEqualsTheConvergedSearchOnRandomFieldsAndViews) {
+    const int grazes = testing::expect_converged_hits(Technique::relaxed_cone, kMostRelaxedFetches,
+                                                      [](const Texture2D& m) { return Cones(m); });
+    EXPECT_LE(grazes, 7200 / 500) << "grazes are float rounding: a handful at most";
+}
+
+TEST(RelaxedCone, EveryInputEndsFiniteOnTheRayWithinTheBound) {
+    testing::expect_finite_on_the_ray(Technique::relaxed_cone, kMostRelaxedFetches,
                                       [](const Texture2D& m) { return Cones(m); });
 }
 
@@ -100,6 +119,36 @@ TEST(Cone, AgreesWithMaxmipOnTheBuiltInMaterials) {
     }
 }
 
+// The built-in materials, where both claim the exact hit: relaxed-cone's equals cone's to 1e-3
+// texel (both round in float, along different paths); the mean reads of each are printed.
+TEST(RelaxedCone, AgreesWithConeOnTheBuiltInMaterials) {
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (ImageF (*generate)(int) : {procedural::generate_grates, procedural::generate_bricks,
+                                    procedural::generate_spikes, procedural::generate_cobbles}) {
+        const Texture2D material = make_texture(generate(256));
+        const Cones cones(material);
+        for (double elevation : {30.0, 15.0, 5.0}) {
+            double relaxed_reads = 0.0;
+            double cone_reads = 0.0;
+            for (int i = 0; i < 1000; ++i) {
+                const vec2 at(unit(rng), unit(rng));
+                const vec3 view = view_from_angles(elevation, 360.0 * unit(rng));
+                const TraceResult a = trace(Technique::relaxed_cone, sampler2D{&material}, at, view,
+                                            params(0.05f), cones.baked);
+                const TraceResult b = trace(Technique::cone, sampler2D{&material}, at, view,
+                                            params(0.05f), cones.baked);
+                ASSERT_LT(length(a.uv - b.uv) * 256.0f, 1e-3f) << elevation << "° ray " << i;
+                ASSERT_LT(a.fetches, 200) << elevation << "° ray " << i;
+                relaxed_reads += a.fetches;
+                cone_reads += b.fetches;
+            }
+            std::printf("%.0f°: relaxed-cone %.2f reads, cone %.2f\n", elevation,
+                        relaxed_reads / 1000, cone_reads / 1000);
+        }
+    }
+}
+
 // One post on a 64² floor at 0, seen from 30° at depth 0.2: a ray from the top runs 22 cells
 // before it reaches the floor. Far from the post the cones are wide, so the trace reads fewer
 // cells than it crosses: at most half as many reads, on average over the tile.
@@ -131,10 +180,12 @@ TEST(Cone, StraightDownReadsOneConeAndOneCell) {
     const Cones cones(noise);
     for (int i = 0; i < 100; ++i) {
         const vec2 uv(unit(rng), unit(rng));
-        const TraceResult r =
-            trace(Technique::cone, sampler2D{&noise}, uv, vec3(0, 0, 1), params(0.1f), cones.baked);
-        EXPECT_EQ(r.fetches, 2);
-        EXPECT_NEAR(r.height, field(noise.levels[0], dvec2(uv) * 16.0 - 0.5), 1e-6);
+        for (const Technique t : {Technique::cone, Technique::relaxed_cone}) {
+            const TraceResult r =
+                trace(t, sampler2D{&noise}, uv, vec3(0, 0, 1), params(0.1f), cones.baked);
+            EXPECT_EQ(r.fetches, 2);
+            EXPECT_NEAR(r.height, field(noise.levels[0], dvec2(uv) * 16.0 - 0.5), 1e-6);
+        }
     }
 }
 

@@ -128,6 +128,7 @@ int fetch_bound(Technique t, const TechniqueParams& p) {
         case Technique::sphere_trace:  // reads a volume: tests/techniques/sphere_trace_test.cpp
         case Technique::maxmip:        // reads a pyramid: tests/techniques/maxmip_test.cpp
         case Technique::cone:          // reads a cone map: tests/techniques/cone_test.cpp
+        case Technique::relaxed_cone:  // reads one: tests/techniques/cone_test.cpp
         case Technique::truth:         // not shared code
             break;                     // never traced here
     }

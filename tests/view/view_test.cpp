@@ -194,6 +194,12 @@ TEST(View, BakesTheConeMapAndPyramidForCone) {
     expect_viewer_bakes("cone", "cone map", {"cone", "maxmip"});
 }
 
+// relaxed-cone reads the relaxed cone map (a bake of about 7 s for the default bricks at 512²)
+// and the pyramid.
+TEST(View, BakesTheRelaxedConeMapAndPyramidForRelaxedCone) {
+    expect_viewer_bakes("relaxed-cone", "relaxed cone map", {"relaxed-cone", "maxmip"});
+}
+
 TEST(View, WithoutADisplayFailsInOneLineNamingIt) {
     TempDir dir;
     const CliResult r = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PARALLAX_CLI) +
