@@ -128,6 +128,7 @@ Action add_bench_command(CLI::App& app) {
     CLI::App* bench = app.add_subcommand(
         "bench", "Time techniques: median milliseconds per frame over --frames, per resolution");
     flags->scene.add_to(*bench, false);
+    flags->scene.remove_from(*bench, "--size");  // it times every size of --sizes
     add_backend_flag(*bench, flags->backend);
     bench
         ->add_option("--techniques", flags->techniques,

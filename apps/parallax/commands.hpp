@@ -47,6 +47,9 @@ struct SceneFlags {
     std::vector<CLI::Option*> options;  // to tell which flags were given
 
     void add_to(CLI::App& app, bool with_technique);
+    // Takes one of add_to's flags off `app` again, for a command where it would be accepted
+    // and ignored (view and bench have no --size: the window's size, --sizes).
+    void remove_from(CLI::App& app, const std::string& flag);
     // The material's flags alone (--material, --height-map, --depth-map, --material-size), for
     // commands that read a material but render no scene (bake).
     void add_material_to(CLI::App& app);

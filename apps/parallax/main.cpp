@@ -1,11 +1,63 @@
 // parallax: render per-pixel displacement techniques on the CPU and GPU from their shared GLSL/C++
 // source. `parallax --help` and `parallax <command> --help` list everything.
+#include <cctype>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+
+namespace {
+
+// What the parser refuses is bad usage, as a bad flag value is: one line in parallax's wording,
+// naming the command whose --help lists what it takes, and exit status 1, as for every other
+// bad input (README.md, "Using the CLI"). --help and --version keep CLI11's output.
+int refuse_usage(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+    if (e.get_exit_code() == 0) {
+        return app.exit(e);  // --help, --help-all, --version
+    }
+    std::string commands;
+    bool known = false;
+    const std::string first = argc >= 2 ? argv[1] : "";
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        commands += (commands.empty() ? "" : ", ") + sub->get_name();
+        known = known || sub->check_name(first);
+    }
+    if (argc < 2) {
+        std::fprintf(stderr,
+                     "parallax: error: a command is required, one of: %s (see parallax --help)\n",
+                     commands.c_str());
+        return 1;
+    }
+    if (first.empty() || (first[0] != '-' && !known)) {
+        std::fprintf(
+            stderr,
+            "parallax: error: unknown command '%s', expected one of: %s (see parallax --help)\n",
+            first.c_str(), commands.c_str());
+        return 1;
+    }
+    // The deepest command given (e.g. `bake cone`), whose --help answers.
+    std::string where = "parallax";
+    for (const CLI::App* at = &app;;) {
+        const std::vector<CLI::App*> given = at->get_subcommands();
+        if (given.empty()) {
+            break;
+        }
+        at = given.front();
+        where += " " + at->get_name();
+    }
+    std::string what = e.what();
+    if (!what.empty()) {
+        what[0] = char(std::tolower(static_cast<unsigned char>(what[0])));
+    }
+    std::fprintf(stderr, "parallax: error: %s (see %s --help)\n", what.c_str(), where.c_str());
+    return 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -13,10 +65,6 @@ int main(int argc, char** argv) {
         "from one GLSL/C++ source"};
     app.set_version_flag("--version", std::string("parallax ") + PARALLAX_VERSION);
     app.require_subcommand(1);
-    // One line per error, as for the library's own errors below.
-    app.failure_message([](const CLI::App*, const CLI::Error& e) {
-        return std::string("parallax: error: ") + e.what() + " (see --help)\n";
-    });
     const parallax::cli::Action render = parallax::cli::add_render_command(app);
     const parallax::cli::Action gallery = parallax::cli::add_gallery_command(app);
     const parallax::cli::Action compare = parallax::cli::add_compare_command(app);
@@ -27,7 +75,7 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        return refuse_usage(app, e, argc, argv);
     }
     try {
         if (app.got_subcommand("render")) {

@@ -96,6 +96,12 @@ void SceneFlags::add_material_to(CLI::App& app) {
             ->capture_default_str());
 }
 
+void SceneFlags::remove_from(CLI::App& app, const std::string& flag) {
+    CLI::Option* option = app.get_option(flag);
+    options.erase(std::find(options.begin(), options.end(), option));
+    app.remove_option(option);
+}
+
 void SceneFlags::add_to(CLI::App& app, bool with_technique) {
     const auto add = [&](CLI::Option* o) { options.push_back(o); };
     add(app.add_option("--scene", scene_file,
@@ -254,10 +260,23 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         }
         s.material.height = height_map;
     }
-    if (has("--depth-map", {"material.height_is_depth"}))
+    // Each applies to one kind of material only; given for the other it would be ignored.
+    if (has("--depth-map", {"material.height_is_depth"})) {
+        if (s.material.albedo.empty()) {
+            throw Error(
+                "--depth-map applies to the height data of --material FILE, not to the "
+                "built-in material '" +
+                s.material.builtin + "' (its heights are heights)");
+        }
         s.material.height_is_depth = depth_map;
-    if (has("--material-size", {"material.builtin_size"}))
+    }
+    if (has("--material-size", {"material.builtin_size"})) {
+        if (!s.material.albedo.empty()) {
+            throw Error("--material-size sets a built-in material's texels per side; '" +
+                        s.material.albedo + "' has its own size");
+        }
         s.material.builtin_size = material_size;
+    }
     if (has("--technique", {"technique"}))
         s.technique = technique_from_name(technique);
     if (has("--mesh", {"mesh"}))

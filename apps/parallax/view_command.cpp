@@ -139,10 +139,7 @@ Action add_view_command(CLI::App& app) {
         "parameters, light, mesh and material in a panel, see fetches per pixel as a heat map");
     flags->scene.add_to(*view, true);
     // The image is the window's size, so --size would only mislead.
-    CLI::Option* size = view->get_option("--size");
-    flags->scene.options.erase(
-        std::find(flags->scene.options.begin(), flags->scene.options.end(), size));
-    view->remove_option(size);
+    flags->scene.remove_from(*view, "--size");
     view->add_option("--window", flags->window, "Window size WxH (the image's size)")
         ->capture_default_str();
     view->add_option("--frames", flags->frames,

@@ -228,8 +228,9 @@ TEST_F(GalleryOutput, AnInputCollisionIsFoundBeforeAnythingIsWritten) {
     const std::string none = read_text(gallery / "none.png");
     // pom.png, an output of this gallery, is the material of the next: refused before
     // none.png (rendered first, from another material) is replaced.
-    const CliResult r = run_cli(kTinyGallery + " --material " + (gallery / "pom.png").string() +
-                                " --out-dir " + gallery.string());
+    // (Without --material-size, which a file material refuses: it has its own size.)
+    const CliResult r = run_cli("gallery --techniques none,pom --size 32x24 --material " +
+                                (gallery / "pom.png").string() + " --out-dir " + gallery.string());
     expect_one_line_naming(r, "input");
     EXPECT_EQ(read_text(gallery / "none.png"), none);
     EXPECT_EQ(tree(gallery), files);

@@ -1,0 +1,105 @@
+// Every command line the parser refuses is bad usage in parallax's own words: one line starting
+// `parallax: error:` that names the command whose --help answers, exit status 1 (as for a bad
+// flag value), nothing on stdout; an unknown or missing command lists the commands; no flag is
+// accepted and ignored. --help and --version still exit 0. `./run parallax` runs in the caller's
+// folder.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/run_cli.hpp"
+
+namespace parallax {
+namespace {
+
+using testing::CliResult;
+using testing::run_cli;
+using testing::TempDir;
+
+const std::vector<std::string> kCommands = {"render", "gallery", "compare",  "techniques",
+                                            "view",   "bench",   "bake cone"};
+
+// One line, parallax's prefix, the given part, exit status 1.
+void expect_usage_error(const std::string& arguments, const std::string& part) {
+    const CliResult r = run_cli(arguments);
+    EXPECT_EQ(r.exit_code, 1) << arguments << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("parallax: error: ", 0), 0u) << arguments << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << arguments << ": " << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << arguments << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << arguments << ": " << r.out;
+}
+
+TEST(UsageErrors, AnUnknownFlagNamesTheCommandsHelp) {
+    for (const std::string& command : kCommands) {
+        expect_usage_error(command + " --no-such-flag",
+                           "--no-such-flag (see parallax " + command + " --help)");
+    }
+}
+
+TEST(UsageErrors, AFlagWithoutItsValueOrOfTheWrongTypeIsBadUsage) {
+    expect_usage_error("render --size", "--size");
+    expect_usage_error("render --technique", "(see parallax render --help)");
+    expect_usage_error("bench --frames many", "many");
+    expect_usage_error("compare --elevations", "(see parallax compare --help)");
+}
+
+// bench times every size of --sizes and view draws at its window's size: neither takes --size
+// (issue 14: bench accepted it and ignored it).
+// --depth-map reads a file's heights as depths and --material-size sizes a built-in material:
+// each for the other kind of material is an error, not ignored.
+TEST(UsageErrors, NoFlagIsAcceptedAndIgnored) {
+    expect_usage_error("bench --size 64x36", "--size (see parallax bench --help)");
+    expect_usage_error("view --size 64x36", "--size (see parallax view --help)");
+    TempDir dir;
+    expect_usage_error("render --depth-map --out " + (dir / "d.png").string(),
+                       "--depth-map applies to the height data of --material FILE, not to the "
+                       "built-in material 'bricks'");
+    const std::filesystem::path image = dir / "image.png";
+    ASSERT_EQ(
+        run_cli("render --technique none --size 8x8 --material-size 8 --out " + image.string())
+            .exit_code,
+        0);
+    expect_usage_error("render --material " + image.string() + " --height-map " + image.string() +
+                           " --material-size 64 --out " + (dir / "s.png").string(),
+                       "--material-size sets a built-in material's texels per side");
+    EXPECT_FALSE(std::filesystem::exists(dir / "d.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "s.png"));
+}
+
+TEST(UsageErrors, AnUnknownOrMissingCommandListsTheCommands) {
+    expect_usage_error("rendr --technique pom",
+                       "unknown command 'rendr', expected one of: render, gallery, compare");
+    expect_usage_error("", "a command is required, one of: render, gallery, compare");
+    expect_usage_error("bake", "(see parallax bake --help)");
+}
+
+TEST(UsageErrors, HelpAndVersionStillSucceed) {
+    for (const std::string arguments :
+         {"--help", "render --help", "bake cone --help", "--version"}) {
+        const CliResult r = run_cli(arguments);
+        EXPECT_EQ(r.exit_code, 0) << arguments << ": " << r.err;
+        EXPECT_FALSE(r.out.empty()) << arguments;
+    }
+}
+
+// `./run parallax` keeps the caller's folder: a relative --out lands there, not in the
+// repository. Only where the tests run against the build ./run makes (build/), so that ./run's
+// own build step is the no-op it is after `./run test` built everything.
+TEST(UsageErrors, RunParallaxKeepsTheCallersFolder) {
+    const std::filesystem::path source(PARALLAX_SOURCE_DIR);
+    if (std::filesystem::path(PARALLAX_CLI) != source / "build" / "apps" / "parallax") {
+        GTEST_SKIP() << "./run builds build/; these tests run " << PARALLAX_CLI;
+    }
+    TempDir dir;
+    const std::string command = "cd " + dir.path().string() + " && " + (source / "run").string() +
+                                " parallax render --technique none --size 16x9 --material-size 16" +
+                                " --out relative.png >/dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    EXPECT_TRUE(std::filesystem::exists(dir / "relative.png"));
+    EXPECT_FALSE(std::filesystem::exists(source / "relative.png"));
+}
+
+}  // namespace
+}  // namespace parallax
