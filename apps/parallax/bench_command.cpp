@@ -16,6 +16,7 @@
 #include "core/parse.hpp"
 #include "core/scene_validation.hpp"
 #include "eval/metrics.hpp"
+#include "gpu/gl_context.hpp"
 #include "render_flags.hpp"
 #include "truth/truth_renderer.hpp"
 
@@ -184,10 +185,15 @@ Action add_bench_command(CLI::App& app) {
             check_frame_memory(w, h, frame_memory_budget(), "--sizes");
         }
         SceneDescription description = base;
+        const bool timed = gpu && timer_measures_draws(gpu_renderer->renderer());
         std::printf("# %s, %s, height LOD %s, median of %d frames, ms per frame (%s)\n",
                     gpu ? ("gpu (" + gpu_renderer->renderer() + ")").c_str() : "cpu",
                     flags->scene.material.c_str(), height_lod_info(description.height_lod).name,
-                    flags->frames, gpu ? "the draw: GPU timer / wall" : "wall time");
+                    flags->frames,
+                    timed ? "the draw: GPU timer / wall"
+                    : gpu ? "wall time of the draw; a software rasterizer's GPU timer measures "
+                            "nothing, so it is left out"
+                          : "wall time");
         std::printf("%-18s", "technique");
         for (const auto& [w, h] : sizes) {
             std::printf(" %20s", (std::to_string(w) + "x" + std::to_string(h)).c_str());
@@ -212,7 +218,11 @@ Action add_bench_command(CLI::App& app) {
                                                        std::chrono::steady_clock::now() - start)
                                                        .count());
                     }
-                    std::printf(" %9.3f / %8.3f", median(timer_ms), median(wall_ms));
+                    if (timed) {
+                        std::printf(" %9.3f / %8.3f", median(timer_ms), median(wall_ms));
+                    } else {
+                        std::printf(" %20.3f", median(wall_ms));
+                    }
                 } else {
                     for (int i = 0; i < flags->frames; ++i) {
                         wall_ms.push_back(1000.0 * renderer.render(scene).stats.wall_seconds);

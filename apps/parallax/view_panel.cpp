@@ -11,6 +11,7 @@
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/technique_parameters.hpp"
+#include "gpu/gl_context.hpp"
 
 namespace parallax::cli {
 namespace {
@@ -206,7 +207,12 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
     ImGui::Separator();
     ImGui::Text("camera %.0f,%.0f,%.2f", double(s.camera.yaw_deg), double(s.camera.pitch_deg),
                 double(s.camera.distance));
-    ImGui::Text("GPU %.2f ms, frame %.1f ms", status.gpu_ms, status.frame_ms);
+    if (timer_measures_draws(status.renderer)) {
+        ImGui::Text("GPU %.2f ms, frame %.1f ms", status.gpu_ms, status.frame_ms);
+    } else {
+        ImGui::Text("frame %.1f ms (no GPU time: a software rasterizer's timer measures nothing)",
+                    status.frame_ms);
+    }
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + kItemWidth * 1.6f);
     ImGui::TextUnformatted(status.renderer.c_str());
     ImGui::PopTextWrapPos();

@@ -8,6 +8,16 @@
 #include "core/error.hpp"
 
 namespace parallax {
+
+bool timer_measures_draws(std::string_view renderer) {
+    for (const std::string_view software : {"llvmpipe", "softpipe", "swrast"}) {
+        if (renderer.find(software) != std::string_view::npos) {
+            return false;
+        }
+    }
+    return true;
+}
+
 namespace {
 
 // The first EGL device that initialises, as a display; none if EGL cannot enumerate devices.

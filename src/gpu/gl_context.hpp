@@ -4,8 +4,15 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace parallax {
+
+// Whether the GL_TIMER query of a context whose GL_RENDERER is `renderer` measures its draws:
+// not on a software rasterizer (Mesa's llvmpipe, softpipe, swrast), which draws on the CPU
+// before the query ends and reports about 0.01 ms for a draw that took tens of milliseconds of
+// wall time. Where it does not, only wall time means anything (bench and the viewer say so).
+bool timer_measures_draws(std::string_view renderer);
 
 class HeadlessGlContext {
   public:
