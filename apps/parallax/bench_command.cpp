@@ -25,7 +25,7 @@ namespace {
 
 struct BenchFlags {
     SceneFlags scene;
-    std::string backend = "gpu";
+    std::string backend = "cpu";  // as in every other command
     std::vector<std::string> techniques;
     std::vector<std::string> sizes = {"1280x720", "3840x2160"};
     int frames = 10;

@@ -68,6 +68,15 @@ TEST(UsageErrors, NoFlagIsAcceptedAndIgnored) {
     EXPECT_FALSE(std::filesystem::exists(dir / "s.png"));
 }
 
+// One default per shared flag: every command that renders starts on the CPU (bench started on
+// the GPU).
+TEST(UsageErrors, EveryCommandDefaultsToTheSameBackend) {
+    for (const std::string command : {"render", "gallery", "compare", "bench"}) {
+        const CliResult r = run_cli(command + " --help");
+        EXPECT_NE(r.out.find("--backend TEXT=cpu"), std::string::npos) << command << ": " << r.out;
+    }
+}
+
 TEST(UsageErrors, AnUnknownOrMissingCommandListsTheCommands) {
     expect_usage_error("rendr --technique pom",
                        "unknown command 'rendr', expected one of: render, gallery, compare");
