@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     const parallax::cli::Action view = parallax::cli::add_view_command(app);
     const parallax::cli::Action bench = parallax::cli::add_bench_command(app);
     const parallax::cli::Action bake = parallax::cli::add_bake_command(app);
+    const parallax::cli::Action material = parallax::cli::add_material_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -90,6 +91,8 @@ int main(int argc, char** argv) {
             bench();
         } else if (app.got_subcommand("bake")) {
             bake();
+        } else if (app.got_subcommand("material")) {
+            material();
         } else {
             techniques();
         }

@@ -5,6 +5,7 @@
 // folder.
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,8 +19,10 @@ using testing::CliResult;
 using testing::run_cli;
 using testing::TempDir;
 
-const std::vector<std::string> kCommands = {"render", "gallery", "compare",  "techniques",
-                                            "view",   "bench",   "bake cone"};
+// Each command, and what it requires besides (so that the unknown flag is what is refused).
+const std::vector<std::pair<std::string, std::string>> kCommands = {
+    {"render", ""}, {"gallery", ""}, {"compare", ""},   {"techniques", ""},
+    {"view", ""},   {"bench", ""},   {"bake cone", ""}, {"material export", "--out-dir unused"}};
 
 // One line, parallax's prefix, the given part, exit status 1.
 void expect_usage_error(const std::string& arguments, const std::string& part) {
@@ -32,8 +35,8 @@ void expect_usage_error(const std::string& arguments, const std::string& part) {
 }
 
 TEST(UsageErrors, AnUnknownFlagNamesTheCommandsHelp) {
-    for (const std::string& command : kCommands) {
-        expect_usage_error(command + " --no-such-flag",
+    for (const auto& [command, required] : kCommands) {
+        expect_usage_error(command + " " + required + " --no-such-flag",
                            "--no-such-flag (see parallax " + command + " --help)");
     }
 }
