@@ -19,9 +19,10 @@
 // and the ratio could still go below the best so far, the lowest bound first, down to
 // kRelaxedPatchSplits levels, where a piece takes the least ratio over all of it: the ratio is
 // never above the exact one (a cone only narrows) and comes within a piece 1/64 cell wide of it
-// (tests/bake/relaxed_cone_map_test.cpp measures how close: 2 %). The branch-and-bound over the
-// pyramid is the cone map's (cone_search.hpp); the cones being wider, it searches more, and the
-// bake takes 3 to 8 times the cone map's (docs/techniques/relaxed-cone.md, "Cost").
+// (tests/bake/relaxed_cone_map_test.cpp measures how close: 0.65 % on average, 22 % at worst). The
+// branch-and-bound over the pyramid is the cone map's (cone_search.hpp); the cones being wider, it
+// searches more, and the bake takes 2 to 4 times the cone map's (docs/techniques/relaxed-cone.md,
+// "Cost").
 #pragma once
 
 #include <array>

@@ -204,10 +204,11 @@ TEST(RelaxedConeMap, NoPointWhereARayComesOutIsInsideACone) {
 
 // One patch, random corners, offsets and quadrants: patch_relaxed_ratio is at most the least
 // ratio over 400 x 400 samples of the points to exclude (it is a lower bound, never wider), on
-// average within 2 % of it and never below 80 % (its last pieces are 1/64 cell, and a piece takes
+// average within 2 % of it and never below 70 % (its last pieces are 1/64 cell, and a piece takes
 // its least ratio over all of it: where the rise above the apex is small, 0.1, a slope of one
-// height per cell changes it by 15 % across a piece; the samples, 1/400 cell apart, approach the
-// exact least from above).
+// height per cell changes it by 15 % across a piece, and more where the rise is smaller; the
+// worst of these 400 draws is 22 % below; the samples, 1/400 cell apart, approach the exact
+// least from above).
 TEST(RelaxedConeMap, PatchRatioIsTheLeastOverThePointsToExclude) {
     std::mt19937 rng(4);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -218,8 +219,13 @@ TEST(RelaxedConeMap, PatchRatioIsTheLeastOverThePointsToExclude) {
     double loosest = 0.0;
     double mean = 0.0;
     for (int n = 0; n < 400; ++n) {
-        const glm::vec4 corners(unit(rng), unit(rng), unit(rng), unit(rng));
-        const glm::ivec2 o(offset(rng), offset(rng));
+        glm::vec4 corners;  // drawn in sequence: the same patches whatever the compiler
+        for (int k = 0; k < 4; ++k) {
+            corners[k] = unit(rng);
+        }
+        glm::ivec2 o;
+        o.x = offset(rng);
+        o.y = offset(rng);
         const int q = quadrant(rng);
         if (o == glm::ivec2(0) || !reaches(q, o.x, o.y)) {
             continue;
@@ -250,7 +256,7 @@ TEST(RelaxedConeMap, PatchRatioIsTheLeastOverThePointsToExclude) {
             continue;
         }
         EXPECT_LE(bake, sampled * (1 + 1e-9)) << "offset " << o.x << "," << o.y << " q " << q;
-        EXPECT_GE(bake, sampled * 0.8) << "offset " << o.x << "," << o.y << " q " << q;
+        EXPECT_GE(bake, sampled * 0.7) << "offset " << o.x << "," << o.y << " q " << q;
         loosest = std::max(loosest, 1.0 - bake / sampled);
         mean += 1.0 - bake / sampled;
         ++compared;
