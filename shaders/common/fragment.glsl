@@ -53,10 +53,10 @@ FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint 
         return r;
     }
 
-    // The seen point lies (1 - D) s below the coarse surface along the view ray (s in world
-    // units: uv_scale), i.e. that over cos(view angle) further from the eye.
-    float below =
-        (1.0f - hit.height) * p.depth_scale * f.uv_scale / max(view_ts.z, MIN_VIEW_COSINE);
+    // The seen point lies depth s below the coarse surface's tangent plane along the view ray (s
+    // in world units: uv_scale; depth = 1 - D but in a curved shell), i.e. that over cos(view
+    // angle) further from the eye.
+    float below = hit.depth * p.depth_scale * f.uv_scale / max(view_ts.z, MIN_VIEW_COSINE);
     vec3 seen = f.position - f.to_eye * below;
     ShadingInputs s = frame_shading;
     s.view_ts = view_ts;

@@ -28,7 +28,10 @@ struct TechniqueParams {
     bool layered;       // the technique marches in layer_count layers (its registry row's
                         // height_search), which the `step` height LOD divides the ray by
     vec3 shape_ts;      // set per pixel: the base surface's shape operator (xx, xy, yy) in the
-                        // tangent frame, 1/uv units (mesh.hpp); vdm's curvature reads it
+                        // tangent frame, 1/uv units (mesh.hpp); vdm's curvature and the curved
+                        // shell read it
+    int silhouettes;    // steep, pom, relief, secant: 1 marches in a shell curved with the base
+                        // (common/curved_shell.glsl), whose ray may miss: silhouettes
 };
 
 struct TraceResult {
@@ -37,9 +40,13 @@ struct TraceResult {
                    // below the top. Every technique but parallax-limited puts it on the view
                    // ray (uv = uv0 + (1 - height) * full_depth_offset), so the depth AOV is
                    // the eye distance along the pixel's ray.
+    float depth;   // how far along the view ray the seen point lies, as t of full_depth_offset:
+                   // 1 - height but in a curved shell (common/curved_shell.glsl); the fragment's
+                   // seen point and depth come from it
     int fetches;   // texture fetches spent finding it
-    bool hit;      // false: the view ray leaves the shell without meeting the surface (only
-                   // vdm says so): the pixel is outside the silhouette and is discarded
+    bool hit;      // false: the view ray leaves the shell without meeting the surface (vdm,
+                   // and the layered marches in a curved shell): the pixel is outside the
+                   // silhouette and is discarded
 };
 
 // Blinn-Phong inputs (shading.glsl), all in texture space.

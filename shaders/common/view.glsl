@@ -15,6 +15,7 @@ TraceResult trace_result(vec2 uv, float height, int fetches) {
     TraceResult r;
     r.uv = uv;
     r.height = height;
+    r.depth = 1.0f - height;
     r.fetches = fetches;
     r.hit = true;
     return r;

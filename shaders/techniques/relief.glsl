@@ -6,21 +6,27 @@
 // keep the half whose ends still straddle the surface (the paper's depth += size, halved each
 // step). The answer is the bracket's end below the surface, as in the paper's shader: the
 // crossing lies at most 2^-N of a step before it. N = 0 is `steep`.
+// With p.silhouettes = 1 the march runs in a shell curved with the mesh
+// (common/curved_shell.glsl) and returns hit = false where the ray leaves it: silhouettes
+// (docs/techniques/silhouettes.md).
 // Up to n + 1 + N fetches.
 TraceResult trace_relief(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                          TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
-    int n = layer_count(v, p);
-    vec2 step_uv = full_depth_offset(v, p.depth_scale) / float(n);
-    float step_height = 1.0f / float(n);
+    vec2 step_uv;
+    float step_height;
+    float bend;
+    int n = shell_march_steps(v, p, step_uv, step_height, bend);
     vec2 uv_below;
     float layer_below;
     float above;
     float below;
-    if (!march_to_bracket(material, uv, step_uv, step_height, n, p.height_lod, uv_below,
+    if (!march_to_bracket(material, uv, step_uv, step_height, bend, n, p.height_lod, uv_below,
                           layer_below, above, below, fetches)) {
-        return trace_result(uv_below, max(layer_below, 0.0f), fetches);
+        return shell_ray_missed(below, bend)
+                   ? no_hit_result(uv, fetches)
+                   : shell_trace_result(uv_below, layer_below, bend, fetches);
     }
     int steps = clamp(p.refinement_steps, 0, MAX_REFINEMENT_STEPS);
     float t_below = 0.0f;
@@ -31,13 +37,13 @@ TraceResult trace_relief(sampler2D material, BakedData baked, vec2 uv, vec3 view
         }
         float t = 0.5f * (t_below + t_above);
         float d = height_at(material, uv_below - step_uv * t, p.height_lod, fetches);
-        if (layer_below + step_height * t <= d) {
+        if (shell_ray_height(layer_below + step_height * t, bend) <= d) {
             t_below = t;
         } else {
             t_above = t;
         }
     }
     // n subtractions of 1/n can leave the bottom layer a little below 0; steep clamps it too.
-    return trace_result(uv_below - step_uv * t_below,
-                        max(layer_below + step_height * t_below, 0.0f), fetches);
+    return shell_trace_result(uv_below - step_uv * t_below, layer_below + step_height * t_below,
+                              bend, fetches);
 }

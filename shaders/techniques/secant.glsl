@@ -8,21 +8,27 @@
 // leaves the bracket (f_below - f_above < 0: no division by zero). The answer is the secant's
 // intersection on the final bracket, which costs no fetch: N = 0 is `pom`, and where D is
 // linear along the ray the first intersection is already exact.
+// With p.silhouettes = 1 the march runs in a shell curved with the mesh
+// (common/curved_shell.glsl) and returns hit = false where the ray leaves it: silhouettes
+// (docs/techniques/silhouettes.md).
 // Up to n + 1 + N fetches.
 TraceResult trace_secant(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                          TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
-    int n = layer_count(v, p);
-    vec2 step_uv = full_depth_offset(v, p.depth_scale) / float(n);
-    float step_height = 1.0f / float(n);
+    vec2 step_uv;
+    float step_height;
+    float bend;
+    int n = shell_march_steps(v, p, step_uv, step_height, bend);
     vec2 uv_below;
     float layer_below;
     float f_above;
     float f_below;
-    if (!march_to_bracket(material, uv, step_uv, step_height, n, p.height_lod, uv_below,
+    if (!march_to_bracket(material, uv, step_uv, step_height, bend, n, p.height_lod, uv_below,
                           layer_below, f_above, f_below, fetches)) {
-        return trace_result(uv_below, max(layer_below, 0.0f), fetches);
+        return shell_ray_missed(f_below, bend)
+                   ? no_hit_result(uv, fetches)
+                   : shell_trace_result(uv_below, layer_below, bend, fetches);
     }
     int steps = clamp(p.refinement_steps, 0, MAX_REFINEMENT_STEPS);
     float t_below = 0.0f;
@@ -32,7 +38,7 @@ TraceResult trace_secant(sampler2D material, BakedData baked, vec2 uv, vec3 view
             break;
         }
         float t = t_below + (t_above - t_below) * f_below / (f_below - f_above);
-        float f = layer_below + step_height * t -
+        float f = shell_ray_height(layer_below + step_height * t, bend) -
                   height_at(material, uv_below - step_uv * t, p.height_lod, fetches);
         if (f > 0.0f) {
             t_above = t;
@@ -43,5 +49,6 @@ TraceResult trace_secant(sampler2D material, BakedData baked, vec2 uv, vec3 view
         }
     }
     float t = t_below + (t_above - t_below) * f_below / (f_below - f_above);
-    return trace_result(uv_below - step_uv * t, layer_below + step_height * t, fetches);
+    return shell_trace_result(uv_below - step_uv * t, layer_below + step_height * t, bend,
+                              fetches);
 }

@@ -18,13 +18,6 @@
 
 const float VDM_TWO_PI = 6.28318531f;
 
-// Normal curvature of the base surface along the unit tangent-space direction w, from its shape
-// operator (xx, xy, yy) in the tangent frame, 1/uv units: Euler's c = k1 cos²α + k2 sin²α
-// written for any frame.
-float normal_curvature(vec3 shape_ts, vec2 w) {
-    return shape_ts.x * w.x * w.x + 2.0f * shape_ts.y * w.x * w.y + shape_ts.z * w.y * w.y;
-}
-
 // The planar direction of v (unit), or +x where v is (almost) the normal and any will do.
 vec2 azimuth_direction(vec3 v) {
     float len = length(vec2(v.x, v.y));

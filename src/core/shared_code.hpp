@@ -23,8 +23,10 @@ TraceResult trace_technique(sampler2D material, BakedData baked, vec2 uv, vec3 v
 bool technique_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
                          TechniqueParams p, INOUT(int) fetches);
 
-// shaders/techniques/vdm.glsl.
+// shaders/common/curved_shell.glsl.
 float normal_curvature(vec3 shape_ts, vec2 w);
+
+// shaders/techniques/vdm.glsl.
 bool vdm_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
                    TechniqueParams p, INOUT(int) fetches);
 

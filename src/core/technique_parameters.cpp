@@ -82,6 +82,19 @@ const std::vector<TechniqueParameter>& table() {
          .help = "refinement steps on the last segment (binary search, secant iterations)",
          .axis = "refinements",
          .slider = {float(shader::MAX_REFINEMENT_STEPS), false, "%d"}},
+        {.key = "silhouettes",
+         .flag = "--silhouettes",
+         .field = PARAMETER_FIELD(silhouettes, silhouettes),
+         .min = 0.0,
+         .max = 1.0,
+         .at_least = nullptr,
+         .expected = "0 (a flat shell) or 1 (a shell curved with the mesh)",
+         .readers = {Technique::steep, Technique::pom, Technique::relief, Technique::secant},
+         .help = "1 marches in a shell curved with the mesh and discards the pixels whose ray "
+                 "leaves it: silhouettes on curved meshes (0: the flat shell; "
+                 "docs/techniques/silhouettes.md)",
+         .axis = "silhouettes",
+         .slider = {1.0f, false, "%d"}},
     };
     return rows;
 }
@@ -106,6 +119,13 @@ const std::vector<ParameterAxis>& axes() {
          .values = "refinement steps",
          .full_sweep = {2, 8},
          .quick_sweep = {5}},
+        // Both shells everywhere: on the plane they draw the same pixels (the curved shell's bend
+        // is 0 there), on the curved meshes the pair is the silhouette's effect.
+        {.name = "silhouettes",
+         .values = "0 (flat shell) and 1 (curved shell)",
+         .full_sweep = {0, 1},
+         .quick_sweep = {0, 1},
+         .is_switch = true},
     };
     return rows;
 }

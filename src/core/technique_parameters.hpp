@@ -62,6 +62,9 @@ struct ParameterAxis {
     const char* values;  // compare --help: "layer counts"
     std::vector<int> full_sweep;
     std::vector<int> quick_sweep;
+    // Values 0 (off: the technique as it is) and 1 (on): only "on" joins a variant's name
+    // ("pom layers=32 silhouettes=1"), so the variants without it keep the names they had.
+    bool is_switch = false;
 };
 
 std::span<const TechniqueParameter> technique_parameters();

@@ -339,14 +339,16 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
         std::ostringstream h;
         const std::string size = fmt::format("width=\"{}\" height=\"{}\"", spec.width, spec.height);
         // Per view, the technique's first variant without its shadows (vdm's only one; pom's
-        // first layer count) beside the shadows variant.
+        // first layer count) beside the shadows variant, and the one with silhouettes as well
+        // where the sweep has it.
         std::set<std::string> shown;
         for (const SweepRow& r : rows) {
-            if (r.technique != t.name || r.parameter == "shadows" || r.elevation != elevation ||
-                !shown.insert(view_name(r)).second) {
+            if (r.technique != t.name || r.parameter.starts_with("shadows") ||
+                r.elevation != elevation || !shown.insert(view_name(r)).second) {
                 continue;
             }
             const SweepRow* shadowed = find(r, t.name, "shadows");
+            const SweepRow* outlined = find(r, t.name, "shadows silhouettes=1");
             const SweepRow* bump = find(r, "bump", "");
             h << "<section class=\"view\"><h3>" << html_escape(view_name(r)) << "</h3>\n"
               << "<div class=\"anims\">\n";
@@ -365,6 +367,13 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
                 tile(shadowed->image,
                      fmt::format("{} with self-shadowing &mdash; shadow mismatch {:.2f} %", t.name,
                                  100.0 * shadowed->metrics.shadow_mismatch));
+                if (outlined) {
+                    tile(outlined->image,
+                         fmt::format("{} with silhouettes and self-shadowing &mdash; coverage "
+                                     "mismatch {:.2f} %, shadow mismatch {:.2f} %",
+                                     t.name, 100.0 * outlined->metrics.coverage_mismatch,
+                                     100.0 * outlined->metrics.shadow_mismatch));
+                }
                 tile(shadowed->truth_image, "truth with shadow rays");
             } else {
                 tile(r.truth_image, "truth");
@@ -389,7 +398,7 @@ std::string own_shadows_links(const std::vector<SweepRow>& rows) {
     std::string links;
     for (const TechniqueInfo& t : all_techniques()) {
         if (t.shadow != nullptr && std::any_of(rows.begin(), rows.end(), [&](const SweepRow& r) {
-                return r.technique == t.name && r.parameter != "shadows";
+                return r.technique == t.name && !r.parameter.starts_with("shadows");
             })) {
             links += fmt::format("<a href=\"#own-shadows-{0}\">{0} figure</a>", t.name);
         }

@@ -15,7 +15,6 @@
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/scene.hpp"
-#include "core/frame_io.hpp"
 #include "eval/frame_renderer.hpp"
 #include "eval/heatmap.hpp"
 #include "eval/shimmer.hpp"
@@ -127,9 +126,16 @@ SceneDescription view_description(const SweepSpec& spec, const std::string& mate
     return d;
 }
 
+// The variant's axis values on the scene's defaults: an axis the variant does not name (a
+// shadows variant names none) is at its parameters' defaults, not at the previous variant's.
 void set_variant(SceneDescription& d, const SweepVariant& v) {
     d.technique = v.technique;
     d.shadows = v.shadows;
+    for (const ParameterAxis& axis : parameter_axes()) {
+        for (const TechniqueParameter* p : axis_parameters(axis)) {
+            set_parameter_value(*p, d, parameter_default(*p));
+        }
+    }
     for (const AxisValue& a : v.values) {
         set_axis_value(*a.axis, d, a.value);
     }
@@ -407,6 +413,9 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
     const auto with_policies = [&](Technique t, const std::vector<AxisValue>& values) {
         std::string parameter;
         for (const AxisValue& a : values) {
+            if (a.axis->is_switch && a.value == 0) {
+                continue;
+            }
             parameter +=
                 fmt::format("{}{}={}", parameter.empty() ? "" : " ", a.axis->name, a.value);
         }
@@ -442,6 +451,16 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
         }
         if (technique_info(t).shadow != nullptr) {  // its own shadow method, in shared code
             variants.push_back({t, {}, "shadows", true});
+            // And with each switch it reads turned on, where the sweep turns it on: pom with
+            // silhouettes and shadows together ("pom shadows silhouettes=1").
+            for (const ParameterAxis& axis : parameter_axes()) {
+                const std::vector<int>& values = values_of(spec, axis);
+                if (axis.is_switch && reads(axis, t) &&
+                    std::find(values.begin(), values.end(), 1) != values.end()) {
+                    variants.push_back(
+                        {t, {{&axis, 1}}, fmt::format("shadows {}=1", axis.name), true});
+                }
+            }
         }
     }
     return variants;

@@ -10,8 +10,9 @@
 namespace parallax {
 namespace {
 
-// docs/compare.md: the quick sweep has 16 variants; a technique that reads two axes gets one
-// variant per combination of their values.
+// docs/compare.md: the quick sweep has 41 variants; a technique that reads two axes gets one
+// variant per combination of their values, a switch axis (silhouettes) names only its "on", and
+// a technique with a shadow method gets its shadows variant once more with each switch on.
 TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
     std::vector<std::string> names;
     for (const SweepVariant& v : sweep_variants(quick_sweep())) {
@@ -24,17 +25,29 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "parallax-slope iterations=1",
                                                "parallax-slope iterations=4",
                                                "steep layers=8",
+                                               "steep layers=8 silhouettes=1",
                                                "steep layers=32",
+                                               "steep layers=32 silhouettes=1",
                                                "steep shadows",
+                                               "steep shadows silhouettes=1",
                                                "pom layers=8",
+                                               "pom layers=8 silhouettes=1",
                                                "pom layers=32",
+                                               "pom layers=32 silhouettes=1",
                                                "pom shadows",
+                                               "pom shadows silhouettes=1",
                                                "relief layers=8 refinements=5",
+                                               "relief layers=8 refinements=5 silhouettes=1",
                                                "relief layers=32 refinements=5",
+                                               "relief layers=32 refinements=5 silhouettes=1",
                                                "relief shadows",
+                                               "relief shadows silhouettes=1",
                                                "secant layers=8 refinements=5",
+                                               "secant layers=8 refinements=5 silhouettes=1",
                                                "secant layers=32 refinements=5",
+                                               "secant layers=32 refinements=5 silhouettes=1",
                                                "secant shadows",
+                                               "secant shadows silhouettes=1",
                                                "sphere-trace layers=8 refinements=5",
                                                "sphere-trace layers=32 refinements=5",
                                                "sphere-trace shadows",
@@ -55,6 +68,7 @@ TEST(SweepAxes, HeightLodPoliciesJoinTheAxisValue) {
     SweepSpec s = quick_sweep();
     s.techniques = {Technique::pom, Technique::parallax};
     s.axis_values["layers"] = {16};
+    s.axis_values["silhouettes"] = {0};
     s.height_lods = {HeightLod::level0, HeightLod::step};
     std::vector<std::string> parameters;
     for (const SweepVariant& v : sweep_variants(s)) {

@@ -33,7 +33,7 @@ using testing::TempDir;
 // llvmpipe, and still every code path of the GPU sweep (views, variants, animations).
 const std::string kSweep =
     "--techniques parallax,pom --layers 32 --materials bricks --meshes plane,sphere "
-    "--elevations 30 --size 160x90 --material-size 64 --animation-frames 2";
+    "--elevations 30 --size 160x90 --material-size 64 --animation-frames 2 --silhouettes 0";
 
 class CompareGpu : public ::testing::Test {
   protected:

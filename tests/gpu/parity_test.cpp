@@ -19,6 +19,7 @@
 #include "core/frame_io.hpp"
 #include "core/scene.hpp"
 #include "core/shader_sources.hpp"
+#include "core/technique_parameters.hpp"
 #include "cpu/cpu_renderer.hpp"
 #include "gpu/gl_program.hpp"
 #include "gpu/gpu_renderer.hpp"
@@ -126,6 +127,45 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
         }
     }
     EXPECT_GT(shadowed_pixels, 100) << "the shadow runs must have shadows to compare";
+}
+
+// The curved shell (docs/techniques/silhouettes.md) on both sides, on the curved meshes, at a low
+// camera where the silhouette's band is wide: the same bounds. The band must really be cut, so
+// the CPU frame covers fewer pixels than the flat shell's.
+TEST(GpuParity, CurvedShellSilhouettes) {
+    for (const std::string mesh : {"sphere", "cylinder", "torus"}) {
+        SceneDescription d;
+        d.mesh = mesh;
+        d.material.builtin_size = 128;
+        d.width = 160;
+        d.height = 90;
+        d.camera.pitch_deg = 10.0f;
+        d.depth_scale = 0.1f;
+        Scene scene = build_scene(d);
+        const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        for (const TechniqueInfo& t : shader_techniques()) {
+            if (!reads(technique_parameter("silhouettes"), t.id)) {
+                continue;
+            }
+            scene.description.technique = t.id;
+            scene.description.silhouettes = 0;
+            const std::int64_t flat_covered = render_cpu(scene).stats.covered_pixels;
+            scene.description.silhouettes = 1;
+            const Frame cpu = render_cpu(scene);
+            const Frame g = gpu().render(scene);
+            const Parity p = parity(cpu, g, texels);
+            const std::string where = mesh + "/" + t.name + " --silhouettes 1";
+            std::printf(
+                "%-32s covered %lld of the flat shell's %lld; coverage mismatch %.4f  uv "
+                "within 0.05 texel %.4f  PSNR %.1f dB\n",
+                where.c_str(), static_cast<long long>(cpu.stats.covered_pixels),
+                static_cast<long long>(flat_covered), p.coverage_mismatch, p.uv_within, p.psnr);
+            EXPECT_LT(cpu.stats.covered_pixels, flat_covered) << where;
+            EXPECT_LE(p.coverage_mismatch, 0.005) << where;
+            EXPECT_GE(p.uv_within, 0.99) << where;
+            EXPECT_GE(p.psnr, 40.0) << where;
+        }
+    }
 }
 
 // Every height LOD policy picks the same level on both sides (pixel_height_lod, called by the

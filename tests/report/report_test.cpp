@@ -32,13 +32,14 @@ using testing::TempDir;
 
 constexpr const char* kChromium = "/usr/bin/chromium";
 
-// The tiny sweep: 2 techniques x 1 view, rows "none" and "pom layers=8", plus 3-frame
-// animations. A map, so a test can replace one flag (CLI11 rejects a repeated option).
+// The tiny sweep: 2 techniques x 1 view, rows "none" and "pom layers=8" (the flat shell only),
+// plus 3-frame animations. A map, so a test can replace one flag (CLI11 rejects a repeated option).
 using Flags = std::map<std::string, std::string>;
 const Flags kTinySweep = {
     {"--techniques", "none,pom"}, {"--materials", "bricks"},   {"--meshes", "plane"},
     {"--elevations", "30"},       {"--layers", "8"},           {"--size", "64x36"},
-    {"--material-size", "32"},    {"--animation-frames", "3"}, {"--truth-spp", "2"}};
+    {"--material-size", "32"},    {"--animation-frames", "3"}, {"--truth-spp", "2"},
+    {"--silhouettes", "0"}};
 
 // "compare --flag 'value' ..." with `changes` applied to the tiny sweep; values are quoted
 // for the shell, so an empty value stays an empty argument.
@@ -246,7 +247,10 @@ TEST_F(CompareReport, HasFrontierPlotAndLegend) {
 TEST_F(CompareReport, PrintsReportPathAndBestTechniques) {
     EXPECT_NE(result_->out.find((report() / "index.html").string()), std::string::npos)
         << result_->out;
-    EXPECT_NE(result_->out.find("1. pom layers=8"), std::string::npos) << result_->out;
+    // pom's shadows variant runs at the scene's default layers (8 to 32 by view angle), more
+    // than the sweep's 8, so it ranks first.
+    EXPECT_NE(result_->out.find("1. pom shadows"), std::string::npos) << result_->out;
+    EXPECT_NE(result_->out.find("2. pom layers=8"), std::string::npos) << result_->out;
     EXPECT_NE(result_->out.find("fetches/pixel"), std::string::npos) << result_->out;
 }
 

@@ -85,6 +85,7 @@ TechniqueParams params(float depth_scale, int min_layers, int max_layers, int it
     p.max_layers = max_layers;
     p.iterations = iterations;
     p.refinement_steps = refinement_steps;
+    p.silhouettes = 0;
     return p;
 }
 

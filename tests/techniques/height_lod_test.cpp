@@ -27,6 +27,7 @@ TechniqueParams params(HeightLod policy, int layers = 8) {
     p.min_layers = layers;
     p.max_layers = layers;
     p.iterations = 4;
+    p.silhouettes = 0;
     return p;
 }
 

@@ -292,6 +292,7 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                         p.max_layers = 100000;
                         p.iterations = 1000;
                         p.refinement_steps = 1000;
+                        p.silhouettes = 0;
                         const TraceResult r =
                             trace(info.id, sampler2D{&field.texture}, vec2(0.3f, 0.7f), v, p);
                         for (vec3 light : {lights[0], lights[1], lights[2], lights[3], -v}) {

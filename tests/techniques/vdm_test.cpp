@@ -38,6 +38,7 @@ TechniqueParams params(float depth_scale) {
     p.min_layers = 8;
     p.max_layers = 32;
     p.iterations = 4;
+    p.silhouettes = 0;
     return p;
 }
 
