@@ -42,43 +42,58 @@ float distance_bound(DistanceVolume volume, vec2 uv, float height, float depth_s
     return (stored * volume.params.max_distance - volume.params.sample_margin) * scale;
 }
 
+// With p.silhouettes = 1 the ray runs in a shell curved with the mesh (common/curved_shell.glsl):
+// it is the parabola (uv + t offset, H(t)) in the volume's coordinates, for t up to the length L
+// it stays in the shell, relief's samples are t_k = k L / n, and a step of the free distance d
+// advances t by d over the most the curve can move per unit of t, |(offset, s (2 c t - 1))|,
+// at most |(offset, s m)| with m = sqrt(max(1, 1 - 4c)) over [0, L] (1 where c >= 0): so the arc
+// it covers stays inside the ball the volume proved empty. A ray that leaves through the top
+// with no sample at or below the surface misses (hit = false). On a flat shell (c = 0, L = 1,
+// m = 1) every number is the flat trace's, bit for bit.
 TraceResult trace_sphere_trace(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                                TechniqueParams p) {
     int fetches = 0;
     vec3 v = safe_view(view_ts);
     int n = layer_count(v, p);
     vec2 offset = full_depth_offset(v, p.depth_scale);
+    float bend = shell_bend(v, p);
+    float ray_length = shell_ray_length(bend);
+    float most_climb = sqrt(max(1.0f, 1.0f - 4.0f * bend));
     // Kept above 0, so a flat shell (depth 0) steps to its bottom at once instead of dividing 0/0.
-    float length_per_t = max(length(vec3(offset, p.depth_scale)), 1e-12f);
-    float linear_step = 1.0f / float(n);
+    float length_per_t = max(length(vec3(offset, p.depth_scale * most_climb)), 1e-12f);
+    float linear_step = ray_length / float(n);
     float t_above = 0.0f;  // the last point known to be above the surface
     for (int i = 0; i < MAX_LAYERS; ++i) {
         if (i >= n) {
             break;
         }
-        float free_t = distance_bound(baked.distance, uv + offset * t_above, 1.0f - t_above,
-                                      p.depth_scale, fetches) /
+        float free_t = distance_bound(baked.distance, uv + offset * t_above,
+                                      shell_ray_height(1.0f - t_above, bend), p.depth_scale,
+                                      fetches) /
                        length_per_t;
-        if (free_t < linear_step || t_above + free_t >= 1.0f) {
+        if (free_t < linear_step || t_above + free_t >= ray_length) {
             break;
         }
         t_above += free_t;
     }
-    // Relief's samples from there: the first is k = floor(t_above n) + 1, or k = 0 when the
+    // Relief's samples from there: the first is k = floor(t_above n / L) + 1, or k = 0 when the
     // volume gave no step at all (t_above = 0 is not known to be above: the ray may start inside,
     // on top of a wall, where relief answers uv itself); a sample at t_above itself when rounding
-    // puts t_above n just below an integer is above, so it only costs a fetch. t = 1 (k = n) is at
-    // or below every height, so the march ends by k = n.
-    float t_below = 1.0f;
-    int k = t_above > 0.0f ? int(floor(t_above * float(n))) + 1 : 0;
+    // puts t_above n / L just below an integer is above, so it only costs a fetch. On a flat or
+    // concave shell t = L (k = n) is at or below every height, so the march ends by k = n; a ray
+    // that leaves a convex shell through the top may find none.
+    float t_below = ray_length;
+    bool found = false;
+    int k = t_above > 0.0f ? int(floor(t_above / ray_length * float(n))) + 1 : 0;
     for (int i = 0; i <= MAX_LAYERS; ++i) {
         if (k > n) {
             break;
         }
-        float t = float(k) / float(n);
+        float t = float(k) * ray_length / float(n);
         float d = height_at(material, uv + offset * t, p.height_lod, fetches);
-        if (1.0f - t <= d) {
+        if (shell_ray_height(1.0f - t, bend) <= d) {
             t_below = t;
+            found = true;
             break;
         }
         k += 1;
@@ -86,8 +101,11 @@ TraceResult trace_sphere_trace(sampler2D material, BakedData baked, vec2 uv, vec
     if (k == 0) {
         return trace_result(uv, 1.0f, fetches);  // at or below the surface where it enters
     }
+    if (!found && shell_ray_leaves_top(bend)) {
+        return no_hit_result(uv, fetches);
+    }
     // The sample before: t_above itself, or a sample on a stretch stepped over as empty.
-    t_above = float(k - 1) / float(n);
+    t_above = float(k - 1) * ray_length / float(n);
     int steps = clamp(p.refinement_steps, 0, MAX_REFINEMENT_STEPS);
     for (int i = 0; i < MAX_REFINEMENT_STEPS; ++i) {
         if (i >= steps) {
@@ -95,13 +113,13 @@ TraceResult trace_sphere_trace(sampler2D material, BakedData baked, vec2 uv, vec
         }
         float t = 0.5f * (t_above + t_below);
         float d = height_at(material, uv + offset * t, p.height_lod, fetches);
-        if (1.0f - t <= d) {
+        if (shell_ray_height(1.0f - t, bend) <= d) {
             t_below = t;
         } else {
             t_above = t;
         }
     }
-    return trace_result(uv + offset * t_below, 1.0f - t_below, fetches);
+    return shell_trace_result(uv + offset * t_below, 1.0f - t_below, bend, fetches);
 }
 
 // sphere-trace's self-shadowing: the search techniques' light march (common/light_march.glsl)

@@ -52,7 +52,7 @@ struct SceneDescription {
     int max_layers = 32;
     int iterations = 4;
     int refinement_steps = 5;  // relief and secant (Bevy's relief default)
-    int silhouettes = 0;  // steep, pom, relief, secant: 1 marches in a shell curved with the mesh
+    int silhouettes = 0;       // layered searches: 1 marches in a shell curved with the mesh
     HeightLod height_lod = kDefaultHeightLod;  // level of the techniques' height fetches
     bool shadows = false;  // darken self-shadowed points in the colour (truth: shadow rays)
     int width = 1280;

@@ -10,7 +10,7 @@
 namespace parallax {
 namespace {
 
-// docs/compare.md: the quick sweep has 41 variants; a technique that reads two axes gets one
+// docs/compare.md: the quick sweep has 44 variants; a technique that reads two axes gets one
 // variant per combination of their values, a switch axis (silhouettes) names only its "on", and
 // a technique with a shadow method gets its shadows variant once more with each switch on.
 TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
@@ -49,8 +49,11 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "secant shadows",
                                                "secant shadows silhouettes=1",
                                                "sphere-trace layers=8 refinements=5",
+                                               "sphere-trace layers=8 refinements=5 silhouettes=1",
                                                "sphere-trace layers=32 refinements=5",
+                                               "sphere-trace layers=32 refinements=5 silhouettes=1",
                                                "sphere-trace shadows",
+                                               "sphere-trace shadows silhouettes=1",
                                                "maxmip",
                                                "maxmip shadows",
                                                "cone",

@@ -142,6 +142,7 @@ TEST(GpuParity, CurvedShellSilhouettes) {
         d.camera.pitch_deg = 10.0f;
         d.depth_scale = 0.1f;
         Scene scene = build_scene(d);
+        testing::attach_small_distance(scene);  // sphere-trace's
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
         for (const TechniqueInfo& t : shader_techniques()) {
             if (!reads(technique_parameter("silhouettes"), t.id)) {
@@ -184,7 +185,7 @@ TEST(GpuParity, EveryHeightLodPolicy) {
         d.camera.pitch_deg = 15.0f;
         d.min_layers = d.max_layers = 8;  // steps of ~3 texels: `step` reads level ~1.6
         Scene scene = build_scene(d);
-        testing::attach_every_small_baked_data(scene);
+        testing::attach_small_distance(scene);  // sphere-trace's
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
         for (const TechniqueInfo& t : shader_techniques()) {
             if (t.height_search == HeightSearch::none) {

@@ -84,7 +84,7 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
     // materials x meshes x (techniques + the curved shell's readers) x pitches x depths.
     EXPECT_EQ(frames, expected_frames);
     EXPECT_EQ(expected_frames, int(builtin_material_names().size() * mesh_names().size() *
-                                   (shader_techniques().size() + 4)) *
+                                   (shader_techniques().size() + 5)) *
                                    5 * 3);
 }
 

@@ -1,9 +1,10 @@
-// The layered marches (steep, pom, relief, secant) in a shell curved with the base surface
-// (shaders/common/curved_shell.glsl, docs/techniques/silhouettes.md), through shader::trace as the
-// CPU renderer calls it. In the curved shell the ray's height at depth fraction t is
-// H(t) = 1 - t + c t^2 with c = s (w^T II w) / 2, w = -v.xy / v.z; on a constant height D0 it
-// meets the field at the smaller root of c t^2 - t + (1 - D0) = 0, and not at all where that has
-// no real root: those closed forms are what the tests hold the marches to.
+// The layered marches (steep, pom, relief, secant, sphere-trace) in a shell curved with the base
+// surface (shaders/common/curved_shell.glsl, docs/techniques/silhouettes.md), through
+// shader::trace as the CPU renderer calls it; sphere-trace with the field's distance volume. In the
+// curved shell the ray's height at depth fraction t is H(t) = 1 - t + c t^2 with c = s (w^T II w) /
+// 2, w = -v.xy / v.z; on a constant height D0 it meets the field at the smaller root of c t^2 - t +
+// (1 - D0) = 0, and not at all where that has no real root: those closed forms are what the tests
+// hold the marches to.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "bake/distance_bake.hpp"
+#include "bake/distance_textures.hpp"
 #include "core/shared_code.hpp"
 #include "support/height_fields.hpp"
 
@@ -22,7 +25,22 @@ using testing::height_texture;
 using testing::view_from_angles;
 
 constexpr Technique kMarches[] = {Technique::steep, Technique::pom, Technique::relief,
-                                  Technique::secant};
+                                  Technique::secant, Technique::sphere_trace};
+
+// A field and its distance volume (for sphere-trace; the others read the field alone), baked for
+// depth 0.05 with the default slices.
+struct Field {
+    Texture2D texture;
+    DistanceTextures volume;
+    BakedData baked{};
+    explicit Field(Texture2D t) : texture(std::move(t)) {
+        volume = make_distance_textures(bake_distance_volume(texture, 0.05f, {}), 0);
+        volume.attach(baked);
+    }
+    TraceResult trace(Technique t, vec2 uv, vec3 v, const TechniqueParams& p) const {
+        return shader::trace(t, sampler2D{&texture}, uv, v, p, baked);
+    }
+};
 
 TechniqueParams params(float depth_scale, int refinement_steps, int silhouettes, vec3 shape) {
     TechniqueParams p{};
@@ -50,21 +68,21 @@ std::vector<vec3> views() {
 // the flat shell ignores the base's shape. One-texel posts (the thin features) and smooth noise.
 TEST(CurvedShell, FlatBaseMarchesAsTheFlatShell) {
     std::mt19937 rng(7);
-    const Texture2D posts = testing::one_texel_posts(64, rng);
-    const Texture2D smooth = height_texture(64, [](int x, int y) {
+    const Field posts(testing::one_texel_posts(64, rng));
+    const Field smooth(height_texture(64, [](int x, int y) {
         return 0.5f + 0.4f * std::sin(0.3f * float(x)) * std::cos(0.2f * float(y));
-    });
+    }));
     int compared = 0;
-    for (const Texture2D* field : {&posts, &smooth}) {
+    for (const Field* field : {&posts, &smooth}) {
         for (const Technique t : kMarches) {
             for (const vec3 v : views()) {
                 for (const vec2 uv : {vec2(0.31f, 0.62f), vec2(0.9f, 0.05f)}) {
                     const TraceResult flat =
-                        trace(t, sampler2D{field}, uv, v, params(0.05f, 5, 0, vec3(0.0f)));
+                        field->trace(t, uv, v, params(0.05f, 5, 0, vec3(0.0f)));
                     const TraceResult curved =
-                        trace(t, sampler2D{field}, uv, v, params(0.05f, 5, 1, vec3(0.0f)));
-                    const TraceResult shaped = trace(t, sampler2D{field}, uv, v,
-                                                     params(0.05f, 5, 0, vec3(2.0f, 0.5f, 1.0f)));
+                        field->trace(t, uv, v, params(0.05f, 5, 1, vec3(0.0f)));
+                    const TraceResult shaped =
+                        field->trace(t, uv, v, params(0.05f, 5, 0, vec3(2.0f, 0.5f, 1.0f)));
                     for (const TraceResult& r : {curved, shaped}) {
                         EXPECT_EQ(r.uv.x, flat.uv.x);
                         EXPECT_EQ(r.uv.y, flat.uv.y);
@@ -78,21 +96,21 @@ TEST(CurvedShell, FlatBaseMarchesAsTheFlatShell) {
             }
         }
     }
-    EXPECT_EQ(compared, 2 * 4 * 31 * 2);
+    EXPECT_EQ(compared, 2 * 5 * 31 * 2);
 }
 
 // On a constant height D0 every sample of the ray is above the field wherever its lowest point,
 // 1 - 1/(4c), is (c > 0): then the marches must miss, exactly. Where the ray dips below D0 over
 // more than one step of the march, some sample lies in the dip and they must hit, at the
-// closed-form root t* = 2 a / (1 + sqrt(1 - 4 c a)), a = 1 - D0: relief with 16 binary steps to
-// within 2^-16 of a step (1e-4 of t leaves room for float rounding of the layer sums); steep's
-// sample below and pom's and secant's chord within one step. Convex, concave and saddle bases,
-// the sphere's II (1.05 per uv) and a tighter one.
+// closed-form root t* = 2 a / (1 + sqrt(1 - 4 c a)), a = 1 - D0: relief with 16 binary steps (and
+// sphere-trace, whose answer is relief's) to within 2^-16 of a step (1e-4 of t leaves room for
+// float rounding of the layer sums); steep's sample below and pom's and secant's chord within one
+// step. Convex, concave and saddle bases, the sphere's II (1.05 per uv) and a tighter one.
 TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
     const float s = 0.05f;
     int hits = 0, misses = 0, skipped = 0;
     for (const float d0 : {0.0f, 0.5f, 0.9f}) {
-        const Texture2D field = height_texture(64, [&](int, int) { return d0; });
+        const Field field(height_texture(64, [&](int, int) { return d0; }));
         for (const vec3 shape : {vec3(1.05f, 0.0f, 1.05f), vec3(4.4f, 0.0f, 4.4f),
                                  vec3(-2.0f, 0.0f, -2.0f), vec3(2.0f, 0.7f, -2.0f)}) {
             for (const vec3 view : views()) {
@@ -107,7 +125,7 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
                 const vec2 uv0(0.4f, 0.3f);
                 for (const Technique t : kMarches) {
                     const TechniqueParams p = params(s, 16, 1, shape);
-                    const TraceResult r = trace(t, sampler2D{&field}, uv0, v, p);
+                    const TraceResult r = field.trace(t, uv0, v, p);
                     const std::string where = std::string(technique_info(t).name) +
                                               " D0=" + std::to_string(d0) +
                                               " c=" + std::to_string(c);
@@ -130,12 +148,13 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
                     const double root = 2.0 * a / (1.0 + std::sqrt(discriminant));
                     ASSERT_TRUE(r.hit) << where;
                     ++hits;
-                    const double tolerance = t == Technique::relief ? 1e-4 : step + 1e-4;
+                    const bool bisected = t == Technique::relief || t == Technique::sphere_trace;
+                    const double tolerance = bisected ? 1e-4 : step + 1e-4;
                     EXPECT_NEAR(r.depth, root, tolerance) << where;
                     const vec2 expected = uv0 + float(r.depth) * vec2(wx * s, wy * s);
                     EXPECT_NEAR(r.uv.x, expected.x, 1e-5) << where;
                     EXPECT_NEAR(r.uv.y, expected.y, 1e-5) << where;
-                    if (t == Technique::relief) {
+                    if (bisected) {
                         EXPECT_NEAR(r.height, d0, 1e-3) << where;
                     }
                 }
@@ -151,13 +170,14 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
 
 // A field that reaches the top everywhere is met at the first sample: no base discards it.
 TEST(CurvedShell, AFieldAtTheTopIsNeverMissed) {
-    const Texture2D top = height_texture(16, [](int, int) { return 1.0f; });
+    const Field top(height_texture(16, [](int, int) { return 1.0f; }));
     for (const Technique t : kMarches) {
         for (const vec3 v : views()) {
-            const TraceResult r = trace(t, sampler2D{&top}, vec2(0.5f), v,
-                                        params(0.05f, 5, 1, vec3(50.0f, 0.0f, 50.0f)));
+            const TraceResult r =
+                top.trace(t, vec2(0.5f), v, params(0.05f, 5, 1, vec3(50.0f, 0.0f, 50.0f)));
             EXPECT_TRUE(r.hit) << technique_info(t).name;
-            EXPECT_EQ(r.fetches, 1) << technique_info(t).name;
+            // sphere-trace reads the volume once first (its bound there is 0: no step).
+            EXPECT_EQ(r.fetches, t == Technique::sphere_trace ? 2 : 1) << technique_info(t).name;
             EXPECT_EQ(r.depth, 0.0f) << technique_info(t).name;
         }
     }
@@ -166,31 +186,32 @@ TEST(CurvedShell, AFieldAtTheTopIsNeverMissed) {
 // Any base and view, down to edge-on and back-facing, any depth: finite, bounded, in range.
 TEST(CurvedShell, AnyBaseAndViewIsBoundedAndFinite) {
     std::mt19937 rng(11);
-    const Texture2D posts = testing::one_texel_posts(64, rng);
-    const Texture2D zero = height_texture(16, [](int, int) { return 0.0f; });
+    const Field posts(testing::one_texel_posts(64, rng));
+    const Field zero(height_texture(16, [](int, int) { return 0.0f; }));
     std::vector<vec3> all_views = views();
     for (const vec3 v : {vec3(1.0f, 0.0f, 0.0f), vec3(0.0f, 1.0f, -0.3f), vec3(0.0f, 0.0f, -1.0f),
                          glm::normalize(vec3(1.0f, 1.0f, 1e-4f))}) {
         all_views.push_back(v);
     }
     int misses = 0, runs = 0;
-    for (const Texture2D* field : {&posts, &zero}) {
+    for (const Field* field : {&posts, &zero}) {
         for (const Technique t : kMarches) {
             for (const vec3 shape :
                  {vec3(1.0f, 0.0f, 1.0f), vec3(-1.0f, 0.0f, -1.0f), vec3(3.0f, 2.0f, -3.0f),
                   vec3(1e6f, 0.0f, 1e6f), vec3(-1e6f, 3e5f, -1e6f), vec3(1e-30f)}) {
                 for (const vec3 v : all_views) {
                     for (const float s : {0.0f, 1e-6f, 0.05f, 10.0f}) {
-                        const TraceResult r = trace(t, sampler2D{field}, vec2(0.3f, 0.7f), v,
-                                                    params(s, 1000, 1, shape));
+                        const TraceResult r =
+                            field->trace(t, vec2(0.3f, 0.7f), v, params(s, 1000, 1, shape));
                         const std::string where =
                             std::string(technique_info(t).name) + " s=" + std::to_string(s);
                         EXPECT_TRUE(std::isfinite(r.uv.x) && std::isfinite(r.uv.y)) << where;
                         EXPECT_GE(r.height, 0.0f) << where;
                         EXPECT_LE(r.height, 1.0f) << where;
                         EXPECT_TRUE(std::isfinite(r.depth) && r.depth >= 0.0f) << where;
-                        // n <= max_layers = 32 samples after the first, 16 refinement steps.
-                        EXPECT_LE(r.fetches, 32 + 1 + MAX_REFINEMENT_STEPS) << where;
+                        // n <= max_layers = 32 samples after the first, 16 refinement steps,
+                        // and sphere-trace's one volume read past its steps.
+                        EXPECT_LE(r.fetches, 32 + 2 + MAX_REFINEMENT_STEPS) << where;
                         misses += !r.hit;
                         runs += 1;
                     }
