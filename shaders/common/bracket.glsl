@@ -8,8 +8,8 @@
 // field between them (the ray's height over the field is continuous along the ray). False
 // when the very first sample is already at or below the surface, or when the march reached
 // its end without one at or below: the bottom (float rounding of the layer above D = 0), or the
-// top of a curved shell, where the ray missed (shell_ray_missed); then (uv_below, layer_below) is
-// the last sample, as steep returns it. Up to n + 1 fetches.
+// top of a curved shell, where the ray missed; then (uv_below, layer_below) is the last sample
+// (unbracketed_result below answers both). Up to n + 1 fetches.
 bool march_to_bracket(sampler2D material, vec2 uv, vec2 step_uv, float step_height, float bend,
                       int n, float lod, OUT(vec2) uv_below, OUT(float) layer_below,
                       OUT(float) above, OUT(float) below, INOUT(int) fetches) {
@@ -32,4 +32,12 @@ bool march_to_bracket(sampler2D material, vec2 uv, vec2 step_uv, float step_heig
     }
     below = ray_height - d;
     return marched > 0 && below <= 0.0f;
+}
+
+// The answer of a march that bracketed nothing: no hit where the ray came out through the top of
+// a curved shell, else its last sample (uv_below, layer_below), as steep returns it.
+TraceResult unbracketed_result(vec2 uv, vec2 uv_below, float layer_below, float below, float bend,
+                               int fetches) {
+    return shell_ray_missed(below, bend) ? no_hit_result(uv, fetches)
+                                         : shell_trace_result(uv_below, layer_below, bend, fetches);
 }

@@ -26,8 +26,5 @@ TraceResult trace_pom(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts
         return shell_trace_result(uv_below + step_uv * back,
                                   layer_below + step_height * (-back), bend, fetches);
     }
-    if (shell_ray_missed(below, bend)) {
-        return no_hit_result(uv, fetches);
-    }
-    return shell_trace_result(uv_below, layer_below, bend, fetches);
+    return unbracketed_result(uv, uv_below, layer_below, below, bend, fetches);
 }

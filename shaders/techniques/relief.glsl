@@ -24,9 +24,7 @@ TraceResult trace_relief(sampler2D material, BakedData baked, vec2 uv, vec3 view
     float below;
     if (!march_to_bracket(material, uv, step_uv, step_height, bend, n, p.height_lod, uv_below,
                           layer_below, above, below, fetches)) {
-        return shell_ray_missed(below, bend)
-                   ? no_hit_result(uv, fetches)
-                   : shell_trace_result(uv_below, layer_below, bend, fetches);
+        return unbracketed_result(uv, uv_below, layer_below, below, bend, fetches);
     }
     int steps = clamp(p.refinement_steps, 0, MAX_REFINEMENT_STEPS);
     float t_below = 0.0f;

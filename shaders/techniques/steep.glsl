@@ -22,8 +22,5 @@ TraceResult trace_steep(sampler2D material, BakedData baked, vec2 uv, vec3 view_
     float below;
     march_to_bracket(material, uv, step_uv, step_height, bend, n, p.height_lod, uv_below,
                      layer_below, above, below, fetches);
-    if (shell_ray_missed(below, bend)) {
-        return no_hit_result(uv, fetches);
-    }
-    return shell_trace_result(uv_below, layer_below, bend, fetches);
+    return unbracketed_result(uv, uv_below, layer_below, below, bend, fetches);
 }

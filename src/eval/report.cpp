@@ -320,7 +320,7 @@ std::string views_section(const SweepSpec& spec, const std::vector<SweepRow>& ro
 // mesh at the elevation nearest 30°. Empty when the sweep has none of them.
 std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
     const auto find = [&](const SweepRow& view, const std::string& technique,
-                          const char* parameter) {
+                          const std::string& parameter) {
         const auto it = std::find_if(rows.begin(), rows.end(), [&](const SweepRow& r) {
             return view_name(r) == view_name(view) && r.technique == technique &&
                    r.parameter == parameter;
@@ -347,8 +347,9 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
                 r.elevation != elevation || !shown.insert(view_name(r)).second) {
                 continue;
             }
-            const SweepRow* shadowed = find(r, t.name, "shadows");
-            const SweepRow* outlined = find(r, t.name, "shadows silhouettes=1");
+            const SweepRow* shadowed = find(r, t.name, shadows_parameter());
+            const SweepRow* outlined =
+                find(r, t.name, shadows_parameter(&parameter_axis("silhouettes")));
             const SweepRow* bump = find(r, "bump", "");
             h << "<section class=\"view\"><h3>" << html_escape(view_name(r)) << "</h3>\n"
               << "<div class=\"anims\">\n";

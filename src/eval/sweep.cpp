@@ -450,15 +450,14 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
             with_policies(t, values);
         }
         if (technique_info(t).shadow != nullptr) {  // its own shadow method, in shared code
-            variants.push_back({t, {}, "shadows", true});
+            variants.push_back({t, {}, shadows_parameter(), true});
             // And with each switch it reads turned on, where the sweep turns it on: pom with
             // silhouettes and shadows together ("pom shadows silhouettes=1").
             for (const ParameterAxis& axis : parameter_axes()) {
                 const std::vector<int>& values = values_of(spec, axis);
                 if (axis.is_switch && reads(axis, t) &&
                     std::find(values.begin(), values.end(), 1) != values.end()) {
-                    variants.push_back(
-                        {t, {{&axis, 1}}, fmt::format("shadows {}=1", axis.name), true});
+                    variants.push_back({t, {{&axis, 1}}, shadows_parameter(&axis), true});
                 }
             }
         }
@@ -468,6 +467,10 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
 
 std::string variant_name(const std::string& technique, const std::string& parameter) {
     return parameter.empty() ? technique : technique + " " + parameter;
+}
+
+std::string shadows_parameter(const ParameterAxis* switched_on) {
+    return switched_on ? fmt::format("shadows {}=1", switched_on->name) : "shadows";
 }
 
 SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report_dir,

@@ -87,6 +87,8 @@ struct SweepVariant {
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec);
 // "pom layers=32", or "bump" for a technique without a parameter.
 std::string variant_name(const std::string& technique, const std::string& parameter);
+// A shadows variant's parameter: "shadows", or "shadows silhouettes=1" with a switch axis on.
+std::string shadows_parameter(const ParameterAxis* switched_on = nullptr);
 
 // One technique frame measured against its view's truth frame. File names are in the report's
 // images/ folder.

@@ -66,6 +66,13 @@ Parity parity(const Frame& cpu, const Frame& gpu_frame, glm::vec2 texels) {
             mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : 99.0};
 }
 
+// The bounds of the header, for one frame pair.
+void expect_parity(const Parity& p, const std::string& where) {
+    EXPECT_LE(p.coverage_mismatch, 0.005) << where;
+    EXPECT_GE(p.uv_within, 0.99) << where;
+    EXPECT_GE(p.psnr, 40.0) << where;
+}
+
 TEST(GpuParity, EveryTechniqueOnEveryMesh) {
     std::printf("GPU: %s\n", gpu().renderer().c_str());
     std::int64_t shadowed_pixels = 0;  // vdm --shadows, all meshes
@@ -121,9 +128,7 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
                 EXPECT_NEAR(double(count(g)), double(count(cpu)), 0.005 * double(count(cpu)) + 2)
                     << where;
             }
-            EXPECT_LE(p.coverage_mismatch, 0.005) << where;
-            EXPECT_GE(p.uv_within, 0.99) << where;
-            EXPECT_GE(p.psnr, 40.0) << where;
+            expect_parity(p, where);
         }
     }
     EXPECT_GT(shadowed_pixels, 100) << "the shadow runs must have shadows to compare";
@@ -162,9 +167,7 @@ TEST(GpuParity, CurvedShellSilhouettes) {
                 where.c_str(), static_cast<long long>(cpu.stats.covered_pixels),
                 static_cast<long long>(flat_covered), p.coverage_mismatch, p.uv_within, p.psnr);
             EXPECT_LT(cpu.stats.covered_pixels, flat_covered) << where;
-            EXPECT_LE(p.coverage_mismatch, 0.005) << where;
-            EXPECT_GE(p.uv_within, 0.99) << where;
-            EXPECT_GE(p.psnr, 40.0) << where;
+            expect_parity(p, where);
         }
     }
 }
@@ -202,9 +205,7 @@ TEST(GpuParity, EveryHeightLodPolicy) {
                 std::printf(
                     "%-40s coverage mismatch %.4f  uv within 0.05 texel %.4f  PSNR %.1f dB\n",
                     where.c_str(), p.coverage_mismatch, p.uv_within, p.psnr);
-                EXPECT_LE(p.coverage_mismatch, 0.005) << where;
-                EXPECT_GE(p.uv_within, 0.99) << where;
-                EXPECT_GE(p.psnr, 40.0) << where;
+                expect_parity(p, where);
                 if (h.id == HeightLod::level0) {
                     level0_u = cpu.u;
                 } else {

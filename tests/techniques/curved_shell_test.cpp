@@ -9,14 +9,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "bake/distance_bake.hpp"
-#include "bake/distance_textures.hpp"
 #include "core/shared_code.hpp"
 #include "support/height_fields.hpp"
+#include "support/small_distance.hpp"
 
 namespace parallax::shader {
 namespace {
@@ -31,11 +31,11 @@ constexpr Technique kMarches[] = {Technique::steep, Technique::pom, Technique::r
 // depth 0.05 with the default slices.
 struct Field {
     Texture2D texture;
-    DistanceTextures volume;
+    std::shared_ptr<const DistanceTextures> volume;
     BakedData baked{};
     explicit Field(Texture2D t) : texture(std::move(t)) {
-        volume = make_distance_textures(bake_distance_volume(texture, 0.05f, {}), 0);
-        volume.attach(baked);
+        volume = testing::small_distance(texture, 0, 0.05f, DistanceBakeOptions{}.slices);
+        volume->attach(baked);
     }
     TraceResult trace(Technique t, vec2 uv, vec3 v, const TechniqueParams& p) const {
         return shader::trace(t, sampler2D{&texture}, uv, v, p, baked);
