@@ -82,3 +82,31 @@ TraceResult shell_trace_result(vec2 uv, float layer, float bend, int fetches) {
 bool shell_ray_missed(float below, float bend) {
     return below > 0.0f && shell_ray_leaves_top(bend);
 }
+
+// The exact searches (maxmip, cone, relaxed-cone) follow the ray over its whole stay in the shell
+// by the fraction u in [0, 1] of it: at uv + u offset, offset = F L, height
+// shell_span_height(u) = 1 + u fall + u^2 curve with fall = -L, curve = c L^2 (H(u L)). On a flat
+// shell u is t, offset F, fall -1 and curve 0, bit for bit. Returns offset.
+vec2 shell_ray_span(vec3 v, TechniqueParams p, OUT(float) fall, OUT(float) curve,
+                    OUT(float) bend) {
+    bend = shell_bend(v, p);
+    float ray_length = shell_ray_length(bend);
+    fall = -ray_length;
+    curve = bend * ray_length * ray_length;
+    return full_depth_offset(v, p.depth_scale) * ray_length;
+}
+
+float shell_span_height(float u, float fall, float curve) {
+    return 1.0f + u * fall + u * u * curve;
+}
+
+// An exact search's answer at u: the seen point, or no hit where it did not meet the field
+// (`met` false) on a ray that comes out through the top. Elsewhere a search that did not meet it
+// ended at the bottom or at its bound, and the point reached stands, as on the flat shell.
+TraceResult shell_span_result(vec2 uv, vec2 offset, float u, float fall, bool met, float bend,
+                              int fetches) {
+    if (!met && shell_ray_leaves_top(bend)) {
+        return no_hit_result(uv, fetches);
+    }
+    return shell_trace_result(uv + offset * u, 1.0f + u * fall, bend, fetches);
+}

@@ -30,9 +30,9 @@ struct TechniqueParams {
     vec3 shape_ts;      // set per pixel: the base surface's shape operator (xx, xy, yy) in the
                         // tangent frame, 1/uv units (mesh.hpp); vdm's curvature and the curved
                         // shell read it
-    int silhouettes;    // steep, pom, relief, secant, sphere-trace: 1 marches in a shell curved with
-                        // the base
-                        // (common/curved_shell.glsl), whose ray may miss: silhouettes
+    int silhouettes;    // the searches (steep to relaxed-cone, not vdm): 1 marches in a shell
+                        // curved with the base (common/curved_shell.glsl), whose ray may miss:
+                        // silhouettes
 };
 
 struct TraceResult {

@@ -24,6 +24,13 @@
 // the point reached, which lies above the surface. `relaxed-cone` (techniques/relaxed_cone.glsl)
 // runs the same trace, trace_cone_map, over relaxed cones, with one more rule for a jump that
 // ends under the field.
+// In a curved shell (p.silhouettes = 1, common/curved_shell.glsl) t is the fraction of the ray's
+// stay in the shell (shell_ray_span) and its height z(t) = 1 + fall t + curve t^2. A cone jump
+// then follows a straight lower bound of the ray from its height at t, sinking at the ray's
+// steepest over the rest of it (its slope at t on a convex shell, at t = 1 on a concave one):
+// every point of the bound inside the cone is below the ray's, so the ray is inside it too. The
+// cell's patch hit takes the ray's curve; a ray that comes out through the top meets nothing
+// (hit = false). On a flat shell fall = -1 and curve = 0, and every number is the flat trace's.
 // height_lod is not read: the cones and corners are level 0's.
 
 // The cell of the cone map that the point c (cell space, any tile) lies in: its index in the
@@ -34,17 +41,24 @@ void locate_cell(vec2 c, vec2 size, OUT(ivec2) cell, OUT(vec2) tile) {
     cell = clamp(ivec2(whole - tile), ivec2(0), ivec2(size) - 1);
 }
 
-// Where the ray leaves the cone of its cell (ratio r), standing at t in the cell: the first of
-// t_m, where it sinks to the apex's height m, and, per axis a it moves along (|dc_a| cells per
-// unit of t), where its distance beyond the cell's face, |dc_a| (t' - exit_a), reaches the cone's
-// width there, r (t_m - t'): t' = (|dc_a| exit_a + r t_m) / (|dc_a| + r), the two times weighted.
-float cone_exit(float t, float t_m, float exit_x, float exit_y, vec2 speed, float r) {
-    float t_cone = t_m;
+// Where the ray leaves the cone of its cell (ratio r), standing at t in the cell `above` over the
+// apex's height m and sinking by at most `sink` per unit of t from there on (1 on a flat shell):
+// its height over m is at least above - sink (t' - t), so it is inside the cone up to the first
+// of t_m = t + above / sink, where that bound reaches m, and, per axis a it moves along (|dc_a|
+// cells per unit of t), where its distance beyond the cell's face, |dc_a| (t' - exit_a), reaches
+// the cone's width at the bound's height, r (above - sink (t' - t)):
+// t' = (|dc_a| exit_a + r (sink t + above)) / (|dc_a| + r sink). A ray that sinks no more
+// (sink 0: rising in a curved shell) leaves only by the width.
+float cone_exit(float t, float above, float sink, float exit_x, float exit_y, vec2 speed,
+                float r) {
+    float t_cone = sink > 0.0f ? t + above / sink : 2.0f;
+    float reach = r * (sink * t + above);
+    float widening = r * sink;
     if (speed.x > 0.0f) {
-        t_cone = min(t_cone, (speed.x * exit_x + r * t_m) / (speed.x + r));
+        t_cone = min(t_cone, (speed.x * exit_x + reach) / (speed.x + widening));
     }
     if (speed.y > 0.0f) {
-        t_cone = min(t_cone, (speed.y * exit_y + r * t_m) / (speed.y + r));
+        t_cone = min(t_cone, (speed.y * exit_y + reach) / (speed.y + widening));
     }
     return t_cone;
 }
@@ -52,8 +66,8 @@ float cone_exit(float t, float t_m, float exit_x, float exit_y, vec2 speed, floa
 // relaxed-cone's end (techniques/relaxed_cone.glsl): the start of a piece at most a cell long
 // (along each axis) of the jump [a, b] that holds its crossing: the ray is above the field at a
 // and at or under it at b, and crosses it once between.
-float halve_relaxed_jump(BakedData baked, vec2 c0, vec2 dc, vec2 size, float a, float b,
-                         INOUT(int) fetches) {
+float halve_relaxed_jump(BakedData baked, vec2 c0, vec2 dc, float fall, float curve, vec2 size,
+                         float a, float b, INOUT(int) fetches) {
     float cells_per_t = max(abs(dc.x), abs(dc.y));
     for (int k = 0; k < MAX_RELAXED_HALVINGS && cells_per_t * (b - a) > 1.0f; ++k) {
         float mid = 0.5f * (a + b);
@@ -65,7 +79,7 @@ float halve_relaxed_jump(BakedData baked, vec2 c0, vec2 dc, vec2 size, float a, 
         fetches += 1;
         vec2 f = clamp(c - tile - vec2(cell), vec2(0.0f), vec2(1.0f));
         float h = mix(mix(corners.r, corners.g, f.x), mix(corners.b, corners.a, f.x), f.y);
-        if (1.0f - mid > h) {
+        if (shell_span_height(mid, fall, curve) > h) {
             a = mid;
         } else {
             b = mid;
@@ -79,7 +93,13 @@ float halve_relaxed_jump(BakedData baked, vec2 c0, vec2 dc, vec2 size, float a, 
 TraceResult trace_cone_map(BakedData baked, ConeMap cones, bool relaxed, vec2 uv, vec3 view_ts,
                            TechniqueParams p) {
     int fetches = 0;
-    vec2 offset = full_depth_offset(safe_view(view_ts), p.depth_scale);
+    float fall;
+    float curve;
+    float bend;
+    vec2 offset = shell_ray_span(safe_view(view_ts), p, fall, curve, bend);
+    // The most the ray sinks per unit of t from t on: its slope fall + 2 curve t is least at t on
+    // a convex shell and at the end on a concave one (1 at every t on a flat shell).
+    float end_sink = -(fall + 2.0f * curve);
     int width = baked.maxmip.params.width;
     int height = baked.maxmip.params.height;
     vec2 size = vec2(float(width), float(height));
@@ -95,7 +115,10 @@ TraceResult trace_cone_map(BakedData baked, ConeMap cones, bool relaxed, vec2 uv
     float jump_start = -1.0f;  // relaxed: where the jump that brought the ray here began; -1: none
     bool walking = false;  // testing cells one by one, without reading their cones
     bool halved = false;  // relaxed: the crossing was found; walk to it, no more cones
+    bool met = false;
     for (int i = 0; i < MAX_CONE_STEPS; ++i) {
+        float z = shell_span_height(t, fall, curve);
+        float slope = fall + 2.0f * curve * t;
         vec2 lo = tile + vec2(cell);
         float exit_x = axis_exit(c0.x, dc.x, lo.x, lo.x + 1.0f);
         float exit_y = axis_exit(c0.y, dc.y, lo.y, lo.y + 1.0f);
@@ -104,10 +127,15 @@ TraceResult trace_cone_map(BakedData baked, ConeMap cones, bool relaxed, vec2 uv
         if (!walking) {
             vec4 cone = texelFetch(cones.cones, cell + cone_rows, 0);
             fetches += 1;
-            float above = (1.0f - t) - cone.r;
+            float above = z - cone.r;
             if (above > 0.0f) {
                 float ratio = towards_plus_x ? cone.b : cone.g;
-                float t_cone = cone_exit(t, t + above, exit_x, exit_y, abs(dc), ratio);
+                float sink = max(max(-slope, end_sink), 0.0f);
+                float t_cone = cone_exit(t, above, sink, exit_x, exit_y, abs(dc), ratio);
+                if (t_cone > 1.0f && shell_ray_leaves_top(bend)) {
+                    t = 1.0f;  // the ray comes out through the top inside the cone: a miss
+                    break;
+                }
                 if (t_cone > t_exit) {
                     float from = t;
                     t = t_cone;
@@ -133,9 +161,9 @@ TraceResult trace_cone_map(BakedData baked, ConeMap cones, bool relaxed, vec2 uv
             float f1;
             float f2;
             bool under = jump_start >= 0.0f &&
-                         patch_gap(corners, enter, dc, 1.0f - t, -1.0f, f1, f2) <= 0.0f;
+                         patch_gap(corners, enter, dc, z, slope, curve, f1, f2) <= 0.0f;
             if (under) {
-                t = halve_relaxed_jump(baked, c0, dc, size, jump_start, t, fetches);
+                t = halve_relaxed_jump(baked, c0, dc, fall, curve, size, jump_start, t, fetches);
                 locate_cell(c0 + dc * t, size, cell, tile);
                 jump_start = -1.0f;
                 walking = true;
@@ -145,12 +173,13 @@ TraceResult trace_cone_map(BakedData baked, ConeMap cones, bool relaxed, vec2 uv
             // After a cone read that did not leave its cell, walk; a walk ends in a cell the ray
             // entered above its largest corner, where a cone may reach far again (not after a
             // halving: the hit is a cell or two ahead).
-            bool clear = (1.0f - t) > max(max(corners.r, corners.g), max(corners.b, corners.a));
+            bool clear = z > max(max(corners.r, corners.g), max(corners.b, corners.a));
             walking = halved || !(walking && clear);
             float tau =
-                bilinear_patch_hit(corners, enter, dc, 1.0f - t, -1.0f, max(t_exit - t, 0.0f));
+                bilinear_patch_hit(corners, enter, dc, z, slope, curve, max(t_exit - t, 0.0f));
             if (tau >= 0.0f) {
                 t = min(t + tau, 1.0f);
+                met = true;
                 break;
             }
         }
@@ -168,7 +197,7 @@ TraceResult trace_cone_map(BakedData baked, ConeMap cones, bool relaxed, vec2 uv
             step_node(cell.y, tile.y, dc.y, 0, height);
         }
     }
-    return trace_result(uv + offset * t, 1.0f - t, fetches);
+    return shell_span_result(uv, offset, t, fall, met, bend, fetches);
 }
 
 TraceResult trace_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,

@@ -8,8 +8,9 @@
 // height_lod is not read: the walk is exact for level 0 only.
 //
 // One walk serves the view ray and the light ray of the shadow test: a ray c(t) = c0 + t dc in
-// cell space, height z(t) = z0 + t dz, t in [0, 1]. At each step it stands at t in one node of
-// some level k:
+// cell space, height z(t) = z0 + t dz + t^2 curve, t in [0, 1] (curve: the view ray's in a
+// curved shell, common/curved_shell.glsl; 0 elsewhere). At each step it stands at t in one node
+// of some level k:
 // - k >= 1 with maximum m: where the ray is at or below m in the node (from t if it is there
 //   already; else, sinking, from where it reaches m), it descends there to the child it is in.
 //   Otherwise it passes over the node: on to the neighbour across the face it leaves by.
@@ -27,11 +28,12 @@
 // deeper than a few hundred texels), at the point reached, which lies above the surface.
 
 // Along a ray entering a cell at local coordinates `enter` (in [0, 1]^2) and height z_enter,
-// moving by `dc` and rising by dz per unit tau, the bilinear patch with corners
-// (h00, h10, h01, h11) = (r, g, b, a) is quadratic in tau (its twist term multiplies the two
+// moving by `dc` per unit tau, its height z_enter + dz tau + curve tau^2 (curve: 0 but for the
+// view ray in a curved shell, common/curved_shell.glsl), the bilinear patch with corners
+// (h00, h10, h01, h11) = (r, g, b, a) is quadratic in tau too (its twist term multiplies the two
 // axes' motion): f(tau) = z - h = f0 + f1 tau + f2 tau^2. Sets f1 and f2, returns f0.
-float patch_gap(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz, OUT(float) f1,
-                OUT(float) f2) {
+float patch_gap(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz, float curve,
+                OUT(float) f1, OUT(float) f2) {
     float twist = corners.r - corners.g - corners.b + corners.a;
     float h_enter = mix(mix(corners.r, corners.g, enter.x), mix(corners.b, corners.a, enter.x),
                         enter.y);
@@ -39,17 +41,17 @@ float patch_gap(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz, OUT(
     float slope = (corners.g - corners.r + twist * enter.y) * dc.x +
                   (corners.b - corners.r + twist * enter.x) * dc.y;
     f1 = dz - slope;
-    f2 = -twist * dc.x * dc.y;
+    f2 = curve - twist * dc.x * dc.y;
     return z_enter - h_enter;
 }
 
 // The first tau in [0, tau_end] where the ray meets the patch (f = 0); -1 when it passes over.
 // The smaller root is taken in the form that does not cancel (Numerical Recipes 5.6).
-float bilinear_patch_hit(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz,
+float bilinear_patch_hit(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz, float curve,
                          float tau_end) {
     float f1;
     float f2;
-    float f0 = patch_gap(corners, enter, dc, z_enter, dz, f1, f2);
+    float f0 = patch_gap(corners, enter, dc, z_enter, dz, curve, f1, f2);
     if (f0 <= 0.0f) {
         return 0.0f;
     }
@@ -81,7 +83,7 @@ bool bilinear_patch_below(vec4 corners, vec2 enter, vec2 dc, float z_enter, floa
                           float tau_end, float epsilon) {
     float f1;
     float f2;
-    float f0 = patch_gap(corners, enter, dc, z_enter, dz, f1, f2);
+    float f0 = patch_gap(corners, enter, dc, z_enter, dz, 0.0f, f1, f2);
     float least = min(f0, f0 + (f1 + f2 * tau_end) * tau_end);
     if (f2 > 0.0f) {
         float vertex = clamp(-f1 / (2.0f * f2), 0.0f, tau_end);
@@ -124,12 +126,47 @@ bool step_node(INOUT(int) n, INOUT(float) tile, float direction, int level, int 
     return true;
 }
 
-// The walk (above) of the ray uv + t offset (uv units) with height z0 + t dz. light_ray: the
-// shadow test's meeting (a dip below the patch) instead of the view ray's first root. Returns
-// true when the ray met the field, at t; false at the end of the ray or of the bound, with t the
-// point reached.
-bool maxmip_walk(BakedData baked, vec2 uv, vec2 offset, float z0, float dz, bool light_ray,
-                 OUT(float) t, INOUT(int) fetches) {
+// Where the ray of height z0 + dz t + curve t^2, at t in a node whose face it leaves by at
+// t_exit, is first at or below the node's maximum m: a t in [t, t_exit), or 2 (past the ray's
+// end) when it stays above m across the node. A straight ray (curve = 0) gets there only
+// sinking, at (m - z0) / dz. A curved one (the view ray in a curved shell) dips below m only where
+// its least height over [t, t_exit] (an end, or its lowest point on a convex shell) is at or below
+// m, and then reaches m at a root of the quadratic: the first on a convex ray, the second on a
+// concave one (it is above m at t, so between them). A root that float rounding puts outside
+// [t, t_exit) gives t: descending there is always right, if a read slower.
+float ray_reaches_max(float z0, float dz, float curve, float t, float t_exit, float m) {
+    float z = z0 + dz * t + curve * t * t;
+    if (z <= m) {
+        return t;
+    }
+    if (curve == 0.0f) {
+        return dz < 0.0f ? (m - z0) / dz : 2.0f;
+    }
+    float least = min(z, z0 + dz * t_exit + curve * t_exit * t_exit);
+    float lowest = -dz / (2.0f * curve);
+    if (curve > 0.0f && lowest > t && lowest < t_exit) {
+        least = min(least, z0 + dz * lowest + curve * lowest * lowest);
+    }
+    if (least > m) {
+        return 2.0f;
+    }
+    // The roots of curve t^2 + dz t + (z0 - m) = 0, q / curve and (z0 - m) / q, in the form that
+    // does not cancel (Numerical Recipes 5.6).
+    float discriminant = max(dz * dz - 4.0f * curve * (z0 - m), 0.0f);
+    float q = -0.5f * (dz + (dz < 0.0f ? -sqrt(discriminant) : sqrt(discriminant)));
+    float a = q / curve;
+    float b = q != 0.0f ? (z0 - m) / q : a;
+    float reach = curve > 0.0f ? min(a, b) : max(a, b);
+    return reach >= t && reach < t_exit ? reach : t;
+}
+
+// The walk (above) of the ray uv + t offset (uv units) with height z0 + t dz + t^2 curve (curve:
+// the view ray's bend in a curved shell, common/curved_shell.glsl; 0 for the light ray, and on a
+// flat shell, where every number is the straight ray's). light_ray: the shadow test's meeting (a
+// dip below the patch) instead of the view ray's first root. Returns true when the ray met the
+// field, at t; false at the end of the ray or of the bound, with t the point reached.
+bool maxmip_walk(BakedData baked, vec2 uv, vec2 offset, float z0, float dz, float curve,
+                 bool light_ray, OUT(float) t, INOUT(int) fetches) {
     // GLSL keeps samplers out of local variables, so baked.maxmip is read in place.
     int width = baked.maxmip.params.width;
     int height = baked.maxmip.params.height;
@@ -162,7 +199,7 @@ bool maxmip_walk(BakedData baked, vec2 uv, vec2 offset, float z0, float dz, bool
         float t_exit = min(min(exit_x, exit_y), 1.0f);
         vec4 node = texelFetch(baked.maxmip.pyramid, ivec2(nx, ny), level);
         fetches += 1;
-        float z = z0 + dz * t;
+        float z = z0 + dz * t + curve * t * t;
         if (level == 0) {
             vec2 enter = clamp(c0 + dc * t - vec2(lo_x, lo_y), vec2(0.0f), vec2(1.0f));
             float tau_end = max(t_exit - t, 0.0f);
@@ -172,16 +209,16 @@ bool maxmip_walk(BakedData baked, vec2 uv, vec2 offset, float z0, float dz, bool
                     return true;
                 }
             } else {
-                float tau = bilinear_patch_hit(node, enter, dc, z, dz, tau_end);
+                // The ray's height from here: z + (dz + 2 curve t) tau + curve tau^2.
+                float tau =
+                    bilinear_patch_hit(node, enter, dc, z, dz + 2.0f * curve * t, curve, tau_end);
                 if (tau >= 0.0f) {
                     t = min(t + tau, 1.0f);
                     return true;
                 }
             }
         } else {
-            // Where the ray is first at or below the node's maximum: here, or where it sinks to
-            // it; a rising ray above it here stays above.
-            float t_reach = z <= node.r ? t : (dz < 0.0f ? (node.r - z0) / dz : 2.0f);
+            float t_reach = ray_reaches_max(z0, dz, curve, t, t_exit, node.r);
             if (t_reach < t_exit) {
                 t = max(t, t_reach);
                 level -= 1;
@@ -223,7 +260,7 @@ bool maxmip_walk(BakedData baked, vec2 uv, vec2 offset, float z0, float dz, bool
             new_tile = step_node(ny, tile_y, dc.y, level, height) || new_tile;
         }
         float node_max = level == 0 ? max(max(node.r, node.g), max(node.b, node.a)) : node.r;
-        if (level < top_level && z0 + dz * t > node_max &&
+        if (level < top_level && z0 + dz * t + curve * t * t > node_max &&
             (new_tile || (nx >> 1) != parent_x || (ny >> 1) != parent_y)) {
             level += 1;
             nx = nx >> 1;
@@ -234,14 +271,20 @@ bool maxmip_walk(BakedData baked, vec2 uv, vec2 offset, float z0, float dz, bool
 }
 
 // The view ray from the top of the shell at uv (t = 0, height 1) to its bottom (t = 1, height
-// 0), as in the other searches: uv + t F, F = full_depth_offset.
+// 0), as in the other searches: uv + t F, F = full_depth_offset. In a curved shell (p.silhouettes
+// = 1) the walk follows the ray over its stay in the shell (shell_ray_span), exactly too: the
+// parabola's height against each node's maximum and each cell's patch; a ray that comes out
+// through the top without meeting the field misses (hit = false).
 TraceResult trace_maxmip(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                          TechniqueParams p) {
     int fetches = 0;
-    vec2 offset = full_depth_offset(safe_view(view_ts), p.depth_scale);
-    float t;
-    maxmip_walk(baked, uv, offset, 1.0f, -1.0f, false, t, fetches);
-    return trace_result(uv + offset * t, 1.0f - t, fetches);
+    float fall;
+    float curve;
+    float bend;
+    vec2 offset = shell_ray_span(safe_view(view_ts), p, fall, curve, bend);
+    float u;
+    bool met = maxmip_walk(baked, uv, offset, 1.0f, fall, curve, false, u, fetches);
+    return shell_span_result(uv, offset, u, fall, met, bend, fetches);
 }
 
 // maxmip's self-shadowing: the same walk up the light ray from the seen point (uv, h) to the top
@@ -262,5 +305,5 @@ bool maxmip_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3
     }
     vec2 climb = -full_depth_offset(safe_view(light_ts), p.depth_scale) * above;
     float t;
-    return maxmip_walk(baked, hit.uv, climb, 1.0f - above, above, true, t, fetches);
+    return maxmip_walk(baked, hit.uv, climb, 1.0f - above, above, 0.0f, true, t, fetches);
 }

@@ -15,6 +15,9 @@
 // first hit; the walk then goes on without cones to the end, so a rounding that misses the hit
 // cannot start a second halving. Bounded: MAX_CONE_STEPS steps of at most two reads, plus one
 // halving of at most MAX_RELAXED_HALVINGS reads.
+// In a curved shell the trace is cone's there (techniques/cone.glsl). The relaxed cones are baked
+// for straight rays; that the shell's parabola, too, crosses the field at most once inside one is
+// measured (tests/techniques/curved_shell_exact_test.cpp), not proven.
 // height_lod is not read: the cones and corners are level 0's.
 
 TraceResult trace_relaxed_cone(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,

@@ -42,7 +42,8 @@ bool sphere_trace_in_shadow(sampler2D material, BakedData baked, TraceResult hit
 
 // shaders/techniques/maxmip.glsl: the ray's first meeting with one cell's bilinear patch, and
 // its shadow test.
-float bilinear_patch_hit(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz, float tau_end);
+float bilinear_patch_hit(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz, float curve,
+                         float tau_end);
 bool bilinear_patch_below(vec4 corners, vec2 enter, vec2 dc, float z_enter, float dz, float tau_end,
                           float epsilon);
 bool maxmip_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,

@@ -90,7 +90,8 @@ const std::vector<TechniqueParameter>& table() {
          .at_least = nullptr,
          .expected = "0 (a flat shell) or 1 (a shell curved with the mesh)",
          .readers = {Technique::steep, Technique::pom, Technique::relief, Technique::secant,
-                     Technique::sphere_trace},
+                     Technique::sphere_trace, Technique::maxmip, Technique::cone,
+                     Technique::relaxed_cone},
          .help = "1 marches in a shell curved with the mesh and discards the pixels whose ray "
                  "leaves it: silhouettes on curved meshes (0: the flat shell; "
                  "docs/techniques/silhouettes.md)",

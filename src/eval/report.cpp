@@ -339,9 +339,12 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
         std::ostringstream h;
         const std::string size = fmt::format("width=\"{}\" height=\"{}\"", spec.width, spec.height);
         // Per view, the technique's first variant without its shadows (vdm's only one; pom's
-        // first layer count) beside the shadows variant, and the one with silhouettes as well
-        // where the sweep has it.
+        // first layer count) beside the shadows variant, the one with silhouettes as well where
+        // the sweep has it, and vdm's shadows (issue 13's bump / POM / POM with silhouettes and
+        // shadows / VDM with shadows / truth).
         std::set<std::string> shown;
+        bool any_outlined = false;
+        bool any_vdm = false;
         for (const SweepRow& r : rows) {
             if (r.technique != t.name || r.parameter.starts_with("shadows") ||
                 r.elevation != elevation || !shown.insert(view_name(r)).second) {
@@ -351,6 +354,11 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
             const SweepRow* outlined =
                 find(r, t.name, shadows_parameter(&parameter_axis("silhouettes")));
             const SweepRow* bump = find(r, "bump", "");
+            const std::string vdm = technique_info(Technique::vdm).name;
+            const SweepRow* vdm_shadowed =
+                t.name == vdm ? nullptr : find(r, vdm, shadows_parameter());
+            any_outlined = any_outlined || (shadowed && outlined);
+            any_vdm = any_vdm || (shadowed && vdm_shadowed);
             h << "<section class=\"view\"><h3>" << html_escape(view_name(r)) << "</h3>\n"
               << "<div class=\"anims\">\n";
             const auto tile = [&](const std::string& image, const std::string& caption) {
@@ -375,6 +383,13 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
                                      t.name, 100.0 * outlined->metrics.coverage_mismatch,
                                      100.0 * outlined->metrics.shadow_mismatch));
                 }
+                if (vdm_shadowed) {
+                    tile(vdm_shadowed->image,
+                         fmt::format("{} with self-shadowing &mdash; coverage mismatch {:.2f} %, "
+                                     "shadow mismatch {:.2f} %",
+                                     vdm, 100.0 * vdm_shadowed->metrics.coverage_mismatch,
+                                     100.0 * vdm_shadowed->metrics.shadow_mismatch));
+                }
                 tile(shadowed->truth_image, "truth with shadow rays");
             } else {
                 tile(r.truth_image, "truth");
@@ -385,10 +400,13 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
             continue;
         }
         sections += fmt::format(
-            "<h2 id=\"own-shadows-{0}\">Bump mapping, {0}, {0} with self-shadowing</h2>\n"
+            "<h2 id=\"own-shadows-{0}\">Bump mapping, {0}, {0} with {3}self-shadowing</h2>\n"
             "<p>As in the notes' figure (Wang et al. 2003, figure 1): the silhouette and the "
-            "self-shadows come from {0}'s own data ({1}: {2}) alone.</p>\n",
-            t.name, t.paper, t.data);
+            "self-shadows come from {0}'s own data ({1}: {2}) alone{4}{5}.</p>\n",
+            t.name, t.paper, t.data, any_outlined ? "silhouettes and " : "",
+            any_outlined ? ", the silhouette from the curved shell (docs/techniques/silhouettes.md)"
+                         : "",
+            any_vdm ? "; vdm with its table's shadows beside it" : "");
         sections += h.str();
     }
     return sections;

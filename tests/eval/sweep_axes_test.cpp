@@ -10,7 +10,7 @@
 namespace parallax {
 namespace {
 
-// docs/compare.md: the quick sweep has 44 variants; a technique that reads two axes gets one
+// docs/compare.md: the quick sweep has 50 variants; a technique that reads two axes gets one
 // variant per combination of their values, a switch axis (silhouettes) names only its "on", and
 // a technique with a shadow method gets its shadows variant once more with each switch on.
 TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
@@ -55,11 +55,17 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "sphere-trace shadows",
                                                "sphere-trace shadows silhouettes=1",
                                                "maxmip",
+                                               "maxmip silhouettes=1",
                                                "maxmip shadows",
+                                               "maxmip shadows silhouettes=1",
                                                "cone",
+                                               "cone silhouettes=1",
                                                "cone shadows",
+                                               "cone shadows silhouettes=1",
                                                "relaxed-cone",
+                                               "relaxed-cone silhouettes=1",
                                                "relaxed-cone shadows",
+                                               "relaxed-cone shadows silhouettes=1",
                                                "vdm",
                                                "vdm shadows"};
     EXPECT_EQ(names, expected);

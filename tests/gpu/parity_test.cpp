@@ -148,6 +148,9 @@ TEST(GpuParity, CurvedShellSilhouettes) {
         d.depth_scale = 0.1f;
         Scene scene = build_scene(d);
         testing::attach_small_distance(scene);  // sphere-trace's
+        testing::attach_max_pyramid(scene);     // maxmip's, cone's and relaxed-cone's
+        testing::attach_cone_map(scene);
+        testing::attach_relaxed_cone_map(scene);
         const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
         for (const TechniqueInfo& t : shader_techniques()) {
             if (!reads(technique_parameter("silhouettes"), t.id)) {

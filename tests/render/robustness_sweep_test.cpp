@@ -81,10 +81,11 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
             }
         }
     }
-    // materials x meshes x (techniques + the curved shell's readers) x pitches x depths.
+    // materials x meshes x (techniques + the curved shell's 8 readers: the searches from steep
+    // to relaxed-cone) x pitches x depths.
     EXPECT_EQ(frames, expected_frames);
     EXPECT_EQ(expected_frames, int(builtin_material_names().size() * mesh_names().size() *
-                                   (shader_techniques().size() + 5)) *
+                                   (shader_techniques().size() + 8)) *
                                    5 * 3);
 }
 

@@ -1,7 +1,8 @@
 // The curved shell's silhouettes (docs/techniques/silhouettes.md) in the renderer against truth:
 // on the curved meshes the flat shell covers the whole coarse mesh, truth's outline lies inside
-// it, and the band between them is what --silhouettes 1 has to cut. pom and relief, the bricks
-// material at 64² (its mortar is a one-texel-deep groove net, its bricks flat tops), 320x180.
+// it, and the band between them is what --silhouettes 1 has to cut. pom, relief and maxmip (the
+// exact walk along the curved ray), the bricks material at 64² (its mortar is a one-texel-deep
+// groove net, its bricks flat tops), 320x180.
 //
 // Truth displaces the tessellated mesh, whose triangles are flat: near the outline its surface
 // follows the facets, while the curved shell follows the smooth shape's curvature (the vertices'
@@ -14,6 +15,7 @@
 
 #include "cpu/cpu_renderer.hpp"
 #include "eval/metrics.hpp"
+#include "support/small_max_pyramid.hpp"
 #include "truth/truth_renderer.hpp"
 
 namespace parallax {
@@ -48,6 +50,7 @@ Coverage measure(const std::string& mesh, int segments, float pitch, Technique t
     d.camera.pitch_deg = pitch;
     d.technique = technique;
     Scene scene = build_scene(d);
+    testing::attach_max_pyramid(scene);  // maxmip's
     const Frame flat = render_cpu(scene);
     scene.description.silhouettes = 1;
     const Frame curved = render_cpu(scene);
@@ -70,10 +73,10 @@ Coverage measure(const std::string& mesh, int segments, float pitch, Technique t
 
 TEST(SilhouettesRender, TheCurvedShellCutsTheBandTruthLeavesOut) {
     // most_wrong: the curved shell's mismatches as a fraction of the flat shell's. Measured (pom
-    // and relief alike): sphere 28 of 82 and 47 of 121 (0.34, 0.39), torus 9 of 88 (0.10),
-    // cylinder 82 of 128 (0.64: 70 of them are the caps' rims, creases whose displaced shells
-    // part in truth, which no per-pixel shell sees); the limits leave about a quarter for
-    // changes elsewhere.
+    // and relief alike; maxmip one or two fewer on sphere and torus): sphere 28 of 82 and 47 of
+    // 121 (0.34, 0.39), torus 9 of 88 (0.10), cylinder 82 of 128 (0.64: 70 of them are the caps'
+    // rims, creases whose displaced shells part in truth, which no per-pixel shell sees); the
+    // limits leave about a quarter for changes elsewhere.
     const struct {
         const char* mesh;
         int segments;
@@ -84,7 +87,7 @@ TEST(SilhouettesRender, TheCurvedShellCutsTheBandTruthLeavesOut) {
                  {"torus", 256, 25.0f, 0.15},
                  {"cylinder", 64, 25.0f, 0.8}};
     for (const auto& c : cases) {
-        for (const Technique t : {Technique::pom, Technique::relief}) {
+        for (const Technique t : {Technique::pom, Technique::relief, Technique::maxmip}) {
             const Coverage m = measure(c.mesh, c.segments, c.pitch, t);
             const std::string where = std::string(c.mesh) + " pitch " +
                                       std::to_string(int(c.pitch)) + " " + technique_info(t).name;

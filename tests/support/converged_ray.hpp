@@ -79,35 +79,55 @@ double sample_ray(dvec2 c0, dvec2 dc, Visit visit) {
     return -1.0;
 }
 
-// The first t in [0, 1] where the view ray meets the field: the samples of sample_ray (the patch
-// is quadratic along a cell's part of the ray, so a crossing shorter than 1/64 of it is a graze
-// of depth ~1e-4 of the height), then 60 bisections.
-inline double converged_hit(const TextureLevel& level, vec2 uv, vec3 view, double depth) {
+// How far in t the view ray stays in a shell bent by c (common/curved_shell.glsl's
+// shell_ray_length, in double): out through the top at 1/c, else to the bottom.
+inline double shell_length(double bend) {
+    return bend > 0.25 ? 1.0 / bend : 2.0 / (1.0 + std::sqrt(1.0 - 4.0 * bend));
+}
+
+// The first t where the view ray meets the field in a shell bent by c (common/curved_shell.glsl:
+// at t the ray is at uv0 + t F and height 1 - t + c t^2, for t up to shell_length): the samples
+// of sample_ray over the ray's stay (along a cell's part of it the gap to the patch is quadratic,
+// so a crossing shorter than 1/64 of it is a graze of depth ~1e-4 of the height), then 60
+// bisections. The end of the stay where no sample was at or below: -1 where the ray comes out
+// through the top (it missed), else the bottom. c = 0 is the flat shell: t in [0, 1].
+inline double converged_shell_hit(const TextureLevel& level, vec2 uv, vec3 view, double depth,
+                                  double bend) {
     const dvec3 v = bent_view(view);
     const dvec2 size(level.width, level.height);
+    const double length = shell_length(bend);
     const dvec2 c0 = dvec2(uv) * size - 0.5;
-    const dvec2 dc = -dvec2(v.x, v.y) / v.z * depth * size;
-    const auto f = [&](double t) { return 1.0 - t - field(level, c0 + dc * t); };
+    const dvec2 dc = -dvec2(v.x, v.y) / v.z * depth * size * length;
+    // u: the fraction of the stay, t = u L.
+    const auto f = [&](double u) {
+        const double t = u * length;
+        return 1.0 - t + bend * t * t - field(level, c0 + dc * u);
+    };
     if (f(0.0) <= 0.0) {
         return 0.0;
     }
     double above = 0.0;
-    const double first_below = sample_ray(c0, dc, [&](double t) {
-        if (f(t) > 0.0) {
-            above = t;
+    const double first_below = sample_ray(c0, dc, [&](double u) {
+        if (f(u) > 0.0) {
+            above = u;
             return false;
         }
         return true;
     });
     if (first_below < 0.0) {
-        return 1.0;
+        return bend > 0.25 ? -1.0 : length;
     }
     double below = first_below;
     for (int b = 0; b < 60; ++b) {
         const double mid = 0.5 * (above + below);
         (f(mid) > 0.0 ? above : below) = mid;
     }
-    return below;
+    return below * length;
+}
+
+// The flat shell's: the first t in [0, 1].
+inline double converged_hit(const TextureLevel& level, vec2 uv, vec3 view, double depth) {
+    return converged_shell_hit(level, uv, view, depth, 0.0);
 }
 
 inline double t_of(const TraceResult& r) {

@@ -11,15 +11,11 @@
 #include <cmath>
 #include <random>
 
-#include "bake/cone_map.hpp"
-#include "bake/cone_map_textures.hpp"
-#include "bake/max_pyramid.hpp"
-#include "bake/max_pyramid_textures.hpp"
-#include "bake/relaxed_cone_map.hpp"
 #include "core/procedural_common.hpp"
 #include "core/shared_code.hpp"
 #include "core/texture.hpp"
 #include "support/converged_ray.hpp"
+#include "support/exact_search_data.hpp"
 #include "support/height_fields.hpp"
 
 namespace parallax::shader {
@@ -31,22 +27,7 @@ using testing::view_from_angles;
 
 // cone reads the cone map and, for the cells it tests, the max pyramid's level 0; relaxed-cone
 // the relaxed cone map and the same pyramid.
-struct Cones {
-    MaxPyramidTextures pyramid;
-    ConeMapTextures cones;
-    ConeMapTextures relaxed;
-    BakedData baked{};
-    Cones(const Cones&) = delete;  // baked points at the textures: made in place only
-    explicit Cones(const Texture2D& material) {
-        const parallax::MaxPyramid p = bake_max_pyramid(material);
-        pyramid = make_max_pyramid_textures(p, 0);
-        cones = make_cone_map_textures(bake_cone_map(p), 0);
-        relaxed = make_cone_map_textures(bake_relaxed_cone_map(p), 0, DataKind::relaxed_cone);
-        pyramid.attach(baked);
-        cones.attach(baked);
-        relaxed.attach(baked);
-    }
-};
+using Cones = testing::ExactSearchData;
 
 TechniqueParams params(float depth) {
     TechniqueParams p{};

@@ -1,10 +1,11 @@
-// The layered marches (steep, pom, relief, secant, sphere-trace) in a shell curved with the base
-// surface (shaders/common/curved_shell.glsl, docs/techniques/silhouettes.md), through
-// shader::trace as the CPU renderer calls it; sphere-trace with the field's distance volume. In the
+// The searches (steep, pom, relief, secant, sphere-trace; maxmip, cone, relaxed-cone) in a shell
+// curved with the base surface (shaders/common/curved_shell.glsl, docs/techniques/silhouettes.md),
+// through shader::trace as the CPU renderer calls it, each with its baked data. In the
 // curved shell the ray's height at depth fraction t is H(t) = 1 - t + c t^2 with c = s (w^T II w) /
 // 2, w = -v.xy / v.z; on a constant height D0 it meets the field at the smaller root of c t^2 - t +
 // (1 - D0) = 0, and not at all where that has no real root: those closed forms are what the tests
-// hold the marches to.
+// hold the searches to. curved_shell_exact_test.cpp holds the exact ones to the converged ray on
+// random and thin fields.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "core/shared_code.hpp"
+#include "support/exact_search_data.hpp"
 #include "support/height_fields.hpp"
 #include "support/small_distance.hpp"
 
@@ -24,17 +26,43 @@ namespace {
 using testing::height_texture;
 using testing::view_from_angles;
 
-constexpr Technique kMarches[] = {Technique::steep, Technique::pom, Technique::relief,
-                                  Technique::secant, Technique::sphere_trace};
+constexpr Technique kSearches[] = {Technique::steep,  Technique::pom,          Technique::relief,
+                                   Technique::secant, Technique::sphere_trace, Technique::maxmip,
+                                   Technique::cone,   Technique::relaxed_cone};
 
-// A field and its distance volume (for sphere-trace; the others read the field alone), baked for
-// depth 0.05 with the default slices.
+// The exact ones: the ray's first point on the bilinear field, not a step's.
+bool exact(Technique t) {
+    return t == Technique::maxmip || t == Technique::cone || t == Technique::relaxed_cone;
+}
+
+// The most a search may fetch here (32 layers, 16 refinement steps; the exact ones' bounds).
+int fetch_bound(Technique t) {
+    switch (t) {
+        case Technique::maxmip:
+            return MAX_MAXMIP_STEPS;
+        case Technique::cone:
+            return 2 * MAX_CONE_STEPS;
+        case Technique::relaxed_cone:
+            return 2 * MAX_CONE_STEPS + MAX_RELAXED_HALVINGS;
+        default:
+            // n <= max_layers = 32 samples after the first, 16 refinement steps, and
+            // sphere-trace's one volume read past its steps.
+            return 32 + 2 + MAX_REFINEMENT_STEPS;
+    }
+}
+
+// A field with its distance volume (sphere-trace's, baked for depth 0.05 with the default
+// slices) and the exact searches' pyramid and cone maps; the marches read the field alone.
 struct Field {
     Texture2D texture;
+    testing::ExactSearchData exact;
     std::shared_ptr<const DistanceTextures> volume;
     BakedData baked{};
-    explicit Field(Texture2D t) : texture(std::move(t)) {
-        volume = testing::small_distance(texture, 0, 0.05f, DistanceBakeOptions{}.slices);
+    explicit Field(Texture2D t)
+        : texture(std::move(t)),
+          exact(texture),
+          volume(testing::small_distance(texture, 0, 0.05f, DistanceBakeOptions{}.slices)),
+          baked(exact.baked) {
         volume->attach(baked);
     }
     TraceResult trace(Technique t, vec2 uv, vec3 v, const TechniqueParams& p) const {
@@ -74,7 +102,7 @@ TEST(CurvedShell, FlatBaseMarchesAsTheFlatShell) {
     }));
     int compared = 0;
     for (const Field* field : {&posts, &smooth}) {
-        for (const Technique t : kMarches) {
+        for (const Technique t : kSearches) {
             for (const vec3 v : views()) {
                 for (const vec2 uv : {vec2(0.31f, 0.62f), vec2(0.9f, 0.05f)}) {
                     const TraceResult flat =
@@ -96,7 +124,7 @@ TEST(CurvedShell, FlatBaseMarchesAsTheFlatShell) {
             }
         }
     }
-    EXPECT_EQ(compared, 2 * 5 * 31 * 2);
+    EXPECT_EQ(compared, 2 * 8 * 31 * 2);
 }
 
 // On a constant height D0 every sample of the ray is above the field wherever its lowest point,
@@ -105,7 +133,8 @@ TEST(CurvedShell, FlatBaseMarchesAsTheFlatShell) {
 // closed-form root t* = 2 a / (1 + sqrt(1 - 4 c a)), a = 1 - D0: relief with 16 binary steps (and
 // sphere-trace, whose answer is relief's) to within 2^-16 of a step (1e-4 of t leaves room for
 // float rounding of the layer sums); steep's sample below and pom's and secant's chord within one
-// step. Convex, concave and saddle bases, the sphere's II (1.05 per uv) and a tighter one.
+// step. The exact searches need no sample in the dip: they hit wherever the root is real, to 1e-4
+// of t. Convex, concave and saddle bases, the sphere's II (1.05 per uv) and a tighter one.
 TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
     const float s = 0.05f;
     int hits = 0, misses = 0, skipped = 0;
@@ -123,7 +152,7 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
                 const double ray_length =
                     c > 0.25 ? 1.0 / c : 2.0 / (1.0 + std::sqrt(1.0 - 4.0 * c));
                 const vec2 uv0(0.4f, 0.3f);
-                for (const Technique t : kMarches) {
+                for (const Technique t : kSearches) {
                     const TechniqueParams p = params(s, 16, 1, shape);
                     const TraceResult r = field.trace(t, uv0, v, p);
                     const std::string where = std::string(technique_info(t).name) +
@@ -141,14 +170,15 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
                     const int n = int(glm::mix(32.0f, 8.0f, v.z) + 0.5f);
                     const double step = ray_length / n;
                     const double dip = c > 0.0 ? std::sqrt(discriminant) / c : 1e30;
-                    if (dip < 1.01 * step) {
+                    if (!exact(t) && dip < 1.01 * step) {
                         ++skipped;  // the dip may fall between two samples
                         continue;
                     }
                     const double root = 2.0 * a / (1.0 + std::sqrt(discriminant));
                     ASSERT_TRUE(r.hit) << where;
                     ++hits;
-                    const bool bisected = t == Technique::relief || t == Technique::sphere_trace;
+                    const bool bisected =
+                        t == Technique::relief || t == Technique::sphere_trace || exact(t);
                     const double tolerance = bisected ? 1e-4 : step + 1e-4;
                     EXPECT_NEAR(r.depth, root, tolerance) << where;
                     const vec2 expected = uv0 + float(r.depth) * vec2(wx * s, wy * s);
@@ -171,13 +201,17 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
 // A field that reaches the top everywhere is met at the first sample: no base discards it.
 TEST(CurvedShell, AFieldAtTheTopIsNeverMissed) {
     const Field top(height_texture(16, [](int, int) { return 1.0f; }));
-    for (const Technique t : kMarches) {
+    for (const Technique t : kSearches) {
         for (const vec3 v : views()) {
             const TraceResult r =
                 top.trace(t, vec2(0.5f), v, params(0.05f, 5, 1, vec3(50.0f, 0.0f, 50.0f)));
             EXPECT_TRUE(r.hit) << technique_info(t).name;
-            // sphere-trace reads the volume once first (its bound there is 0: no step).
-            EXPECT_EQ(r.fetches, t == Technique::sphere_trace ? 2 : 1) << technique_info(t).name;
+            // sphere-trace reads the volume once first (its bound there is 0: no step); maxmip
+            // reads a node per level down to the cell, cone a cone and the cell's corners.
+            if (!exact(t)) {
+                EXPECT_EQ(r.fetches, t == Technique::sphere_trace ? 2 : 1)
+                    << technique_info(t).name;
+            }
             EXPECT_EQ(r.depth, 0.0f) << technique_info(t).name;
         }
     }
@@ -195,7 +229,7 @@ TEST(CurvedShell, AnyBaseAndViewIsBoundedAndFinite) {
     }
     int misses = 0, runs = 0;
     for (const Field* field : {&posts, &zero}) {
-        for (const Technique t : kMarches) {
+        for (const Technique t : kSearches) {
             for (const vec3 shape :
                  {vec3(1.0f, 0.0f, 1.0f), vec3(-1.0f, 0.0f, -1.0f), vec3(3.0f, 2.0f, -3.0f),
                   vec3(1e6f, 0.0f, 1e6f), vec3(-1e6f, 3e5f, -1e6f), vec3(1e-30f)}) {
@@ -209,9 +243,7 @@ TEST(CurvedShell, AnyBaseAndViewIsBoundedAndFinite) {
                         EXPECT_GE(r.height, 0.0f) << where;
                         EXPECT_LE(r.height, 1.0f) << where;
                         EXPECT_TRUE(std::isfinite(r.depth) && r.depth >= 0.0f) << where;
-                        // n <= max_layers = 32 samples after the first, 16 refinement steps,
-                        // and sphere-trace's one volume read past its steps.
-                        EXPECT_LE(r.fetches, 32 + 2 + MAX_REFINEMENT_STEPS) << where;
+                        EXPECT_LE(r.fetches, fetch_bound(t)) << where;
                         misses += !r.hit;
                         runs += 1;
                     }

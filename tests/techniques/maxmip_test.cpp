@@ -49,26 +49,35 @@ TechniqueParams params(float depth) {
 
 TEST(Maxmip, BilinearPatchHitIsTheFirstRoot) {
     // A flat patch at 0.25, entered at height 0.75 straight down: 0.5 below the entry.
-    EXPECT_FLOAT_EQ(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 1.0f),
-                    0.5f);
+    EXPECT_FLOAT_EQ(
+        bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 0.0f, 1.0f), 0.5f);
     // Too short a part of the ray: no hit.
-    EXPECT_EQ(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 0.4f), -1.0f);
+    EXPECT_EQ(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 0.0f, 0.4f),
+              -1.0f);
     // Entered at or below: the entry.
-    EXPECT_EQ(bilinear_patch_hit(vec4(0.8f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 1.0f), 0.0f);
+    EXPECT_EQ(bilinear_patch_hit(vec4(0.8f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 0.0f, 1.0f),
+              0.0f);
     // A ramp h = a across the cell, entered at a = 0, height 0.9, moving a by 2 per unit tau:
     // 0.9 - tau = 2 tau, tau = 0.3.
     EXPECT_NEAR(bilinear_patch_hit(vec4(0.0f, 1.0f, 0.0f, 1.0f), vec2(0.0f, 0.5f), vec2(2.0f, 0.0f),
-                                   0.9f, -1.0f, 1.0f),
+                                   0.9f, -1.0f, 0.0f, 1.0f),
                 0.3f, 1e-6f);
     // The twisted patch h = a b along the diagonal a = b = tau from height 0.5: 0.5 - tau = tau^2,
     // the quadratic's positive root (sqrt(3) - 1) / 2.
-    EXPECT_NEAR(
-        bilinear_patch_hit(vec4(0.0f, 0.0f, 0.0f, 1.0f), vec2(0.0f), vec2(1.0f), 0.5f, -1.0f, 1.0f),
-        (std::sqrt(3.0f) - 1.0f) / 2.0f, 1e-6f);
+    EXPECT_NEAR(bilinear_patch_hit(vec4(0.0f, 0.0f, 0.0f, 1.0f), vec2(0.0f), vec2(1.0f), 0.5f,
+                                   -1.0f, 0.0f, 1.0f),
+                (std::sqrt(3.0f) - 1.0f) / 2.0f, 1e-6f);
     // A ray sinking more slowly than the patch falls away under it never meets it: h = 0.8 (1 - a)
     // with a = 2 tau falls by 1.6 per unit tau, the ray by 1.
     EXPECT_EQ(bilinear_patch_hit(vec4(0.8f, 0.0f, 0.8f, 0.0f), vec2(0.0f, 0.5f), vec2(2.0f, 0.0f),
-                                 0.9f, -1.0f, 0.5f),
+                                 0.9f, -1.0f, 0.0f, 0.5f),
+              -1.0f);
+    // A ray that bends up (curved shell, common/curved_shell.glsl) over the flat patch at 0.25:
+    // 0.75 - tau + 0.4 tau^2 = 0.25 at tau = (1 - sqrt(0.2)) / 0.8; bent by 0.6 it turns back
+    // up before it gets there (no real root).
+    EXPECT_NEAR(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 0.4f, 2.0f),
+                (1.0f - std::sqrt(0.2f)) / 0.8f, 1e-6f);
+    EXPECT_EQ(bilinear_patch_hit(vec4(0.25f), vec2(0.5f), vec2(0.0f), 0.75f, -1.0f, 0.6f, 2.0f),
               -1.0f);
 }
 
