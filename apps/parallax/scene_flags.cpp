@@ -175,11 +175,36 @@ bool any_of(std::span<const Technique> techniques, const std::function<bool(Tech
     return std::any_of(techniques.begin(), techniques.end(), test);
 }
 
+// "steep, pom": the techniques that read parameter `p`.
+std::string readers_of(const TechniqueParameter& p) {
+    std::string names;
+    for (const TechniqueInfo& t : all_techniques()) {
+        if (reads(p, t.id)) {
+            names += (names.empty() ? "" : ", ") + std::string(t.name);
+        }
+    }
+    return names;
+}
+
 // The flags that only some techniques read must reach one of those rendered: otherwise they
 // would be accepted and ignored.
 void check_used(const SceneDescription& s, const SceneOrigin& origin,
                 const std::vector<CLI::Option*>& options, const std::string& shadow_method,
                 std::span<const Technique> rendered) {
+    for (const TechniqueParameter& p : technique_parameters()) {
+        if (given(options, p.flag) && !any_of(rendered, [&](Technique t) { return reads(p, t); })) {
+            throw Error(std::string(p.flag) + ": only " + readers_of(p) +
+                        " read it, and none is rendered (" + names_of(rendered) + ")");
+        }
+    }
+    for (const ParameterAxis& axis : parameter_axes()) {
+        const std::string flag = std::string("--") + axis.name;
+        if (axis_parameters(axis).size() >= 2 && given(options, flag) &&
+            !any_of(rendered, [&](Technique t) { return reads(axis, t); })) {
+            throw Error(flag + ": only " + axis_readers(axis, ", ", ", ") +
+                        " read it, and none is rendered (" + names_of(rendered) + ")");
+        }
+    }
     for (const DataKindInfo& kind : all_data_kinds()) {
         if (given(options, table_flag(kind)) &&
             !any_of(rendered, [&](Technique t) { return technique_info(t).reads(kind.id); })) {

@@ -65,7 +65,8 @@ void save(const std::filesystem::path& path, glm::ivec2 size) {
 }
 
 void run_viewer(const ViewFlags& flags) {
-    const SceneDescription description = flags.scene.describe();
+    // Every technique the panel can switch to may read the flags given.
+    const SceneDescription description = flags.scene.describe(viewer_techniques());
     check_shader_technique(description.technique);
     const auto [width, height] = parse_window_size(flags.window);
     if (!flags.screenshot.empty()) {

@@ -41,11 +41,8 @@ bool picker(const char* label, const std::vector<std::string>& items, int& selec
 
 void technique_picker(Technique& technique) {
     if (ImGui::BeginCombo("technique", technique_info(technique).name)) {
-        // Not vdm yet: its table takes tens of seconds to bake (docs/techniques/vdm.md, "Limits").
-        for (const TechniqueInfo& t : shader_techniques()) {
-            if (!bakes_interactively(t)) {
-                continue;
-            }
+        for (const Technique id : viewer_techniques()) {
+            const TechniqueInfo& t = technique_info(id);
             if (ImGui::Selectable(t.name, t.id == technique)) {
                 technique = t.id;
             }
@@ -140,6 +137,16 @@ void fetch_legend(unsigned texture, int heat_max) {
 }
 
 }  // namespace
+
+std::vector<Technique> viewer_techniques() {
+    std::vector<Technique> out;
+    for (const TechniqueInfo& t : shader_techniques()) {
+        if (bakes_interactively(t)) {
+            out.push_back(t.id);
+        }
+    }
+    return out;
+}
 
 ViewSettings initial_view_settings(const SceneDescription& scene) {
     ViewSettings v;

@@ -23,6 +23,10 @@ struct ViewSettings {
     bool show_fetches = false;  // the debug view: technique fetches per pixel as a heat map
 };
 
+// The techniques the viewer offers: the shader techniques whose baked data bakes in about a
+// second (not vdm yet: its table takes tens of seconds, docs/techniques/vdm.md, "Limits").
+std::vector<Technique> viewer_techniques();
+
 // The panel's initial state for `scene`: its material selected, its light's direction (a point
 // light's as seen from the origin).
 ViewSettings initial_view_settings(const SceneDescription& scene);

@@ -34,12 +34,14 @@ float footprint_minor_axis(vec2 a, vec2 b) {
 
 // The uv vector of one step of the technique's search along the view ray: the full depth
 // offset (the ray's whole path through the shell) over layer_count layers for a layered march
-// (steep, pom), or the whole offset for a technique that may land anywhere on it at once
-// (parallax, parallax-limited, parallax-slope).
+// (steep, pom; in a curved shell the path is its stay there, shell_march_steps's F L), or the
+// whole offset for a technique that may land anywhere on it at once (parallax,
+// parallax-limited, parallax-slope). p.shape_ts must be the pixel's.
 vec2 search_step_uv(vec3 view_ts, TechniqueParams p, bool layered) {
     vec3 v = safe_view(view_ts);
     vec2 offset = full_depth_offset(v, p.depth_scale);
-    return layered ? offset / float(layer_count(v, p)) : offset;
+    return layered ? offset * shell_ray_length(shell_bend(v, p)) / float(layer_count(v, p))
+                   : offset;
 }
 
 // The level of the technique's height fetches, by p.height_lod_policy:

@@ -37,8 +37,8 @@ FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint 
     TechniqueParams p = frame_params;
     vec2 texture_size = vec2(textureSize(material, 0));
     p.lod = footprint_lod(texture_size, f.duv_dx, f.duv_dy);
+    p.shape_ts = f.shape_ts;  // before the height level: a curved shell's steps are longer
     p.height_lod = pixel_height_lod(texture_size, f.duv_dx, f.duv_dy, view_ts, p, p.layered);
-    p.shape_ts = f.shape_ts;
     TraceResult hit = trace_technique(material, baked, f.uv, view_ts, p);
 
     FragmentResult r;

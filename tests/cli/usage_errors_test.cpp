@@ -1,8 +1,8 @@
 // Every command line the parser refuses is bad usage in parallax's own words: one line starting
 // `parallax: error:` that names the command whose --help answers, exit status 1 (as for a bad
 // flag value), nothing on stdout; an unknown or missing command lists the commands; no flag is
-// accepted and ignored. --help and --version still exit 0. `./run parallax` runs in the caller's
-// folder.
+// accepted and ignored, a technique parameter's flag included. --help and --version still exit
+// 0. `./run parallax` runs in the caller's folder.
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/technique_parameters.hpp"
 #include "support/run_cli.hpp"
 
 namespace parallax {
@@ -69,6 +70,35 @@ TEST(UsageErrors, NoFlagIsAcceptedAndIgnored) {
                        "--material-size sets a built-in material's texels per side");
     EXPECT_FALSE(std::filesystem::exists(dir / "d.png"));
     EXPECT_FALSE(std::filesystem::exists(dir / "s.png"));
+}
+
+// A technique parameter's flag (and an axis's, --layers) with no technique rendered that reads
+// it: every row of the parameter table, for render's one technique and gallery's and bench's
+// lists (issue 14: `render --technique maxmip --layers 16` drew maxmip and ignored --layers).
+TEST(UsageErrors, NoTechniqueParameterIsAcceptedForATechniqueThatIgnoresIt) {
+    TempDir dir;
+    const std::string out = (dir / "p.png").string();
+    std::vector<std::string> flags;
+    for (const TechniqueParameter& p : technique_parameters()) {
+        if (!p.readers.empty()) {
+            flags.push_back(p.flag);
+        }
+    }
+    for (const ParameterAxis& axis : parameter_axes()) {
+        if (axis_parameters(axis).size() >= 2) {
+            flags.push_back(std::string("--") + axis.name);
+        }
+    }
+    ASSERT_GE(flags.size(), 6u);  // min/max layers, iterations, refinements, silhouettes, layers
+    for (const std::string& flag : flags) {
+        expect_usage_error("render --technique none " + flag + " 1 --out " + out, flag + ": only ");
+        expect_usage_error("gallery --techniques none,bump --size 8x8 " + flag + " 1 --out-dir " +
+                               (dir / "g").string(),
+                           "and none is rendered (none, bump)");
+        expect_usage_error("bench --techniques vdm " + flag + " 1", flag + ": only ");
+    }
+    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_FALSE(std::filesystem::exists(dir / "g"));
 }
 
 // One default per shared flag: every command that renders starts on the CPU (bench started on

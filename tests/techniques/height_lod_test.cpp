@@ -19,7 +19,7 @@ constexpr float kTolerance = 1e-5f;
 const vec2 kSize(256.0f, 256.0f);
 
 TechniqueParams params(HeightLod policy, int layers = 8) {
-    TechniqueParams p;
+    TechniqueParams p{};
     p.depth_scale = 0.05f;
     p.lod = 0.0f;
     p.height_lod = 0.0f;
@@ -133,6 +133,14 @@ TEST(HeightLod, StepLevelFromTheSearchStep) {
     p.max_layers = 32;
     EXPECT_NEAR(pixel_height_lod(kSize, none, none, v, p, true), std::log2(offset_texels / 20.0f),
                 kTolerance);
+    // In a curved shell a layer spans the ray's stay over n: on a convex base that bends the ray
+    // by c = s (w^T II w) / 2 = 0.2 (w = tan 60° along x), L = 2 / (1 + sqrt(1 - 4c)).
+    TechniqueParams curved = params(HeightLod::step, 8);
+    curved.silhouettes = 1;
+    curved.shape_ts = vec3(2.0f * 0.2f / (0.05f * 3.0f), 0.0f, 0.0f);
+    const float stay = 2.0f / (1.0f + std::sqrt(1.0f - 0.8f));
+    EXPECT_NEAR(pixel_height_lod(kSize, none, none, v, curved, true),
+                std::log2(offset_texels * stay / 8.0f), kTolerance);
     // Straight down the ray does not move: level 0. The footprint does not enter.
     EXPECT_EQ(pixel_height_lod(kSize, vec2(0.1f), vec2(0.1f), vec3(0.0f, 0.0f, 1.0f),
                                params(HeightLod::step), true),
