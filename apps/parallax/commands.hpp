@@ -33,6 +33,7 @@ struct SceneFlags {
     std::string camera = "30,35,3.2";
     float fov = 40.0f;
     std::string light;
+    float light_radius = 0.0f;
     // The technique parameters' flags (core/technique_parameters.hpp) write into this one's
     // members, so their defaults are SceneDescription's.
     SceneDescription parameters;

@@ -36,6 +36,7 @@ struct CompareFlags {
     float depth_scale = 0.0f;
     float yaw = 0.0f;
     float distance = 0.0f;
+    float light_radius = 0.0f;
     int animation_frames = 0;
     std::string out_dir = "compare";
     std::string backend = "cpu";
@@ -143,6 +144,8 @@ SweepSpec describe(const CompareFlags& f) {
         s.yaw = f.yaw;
     if (f.has("--distance"))
         s.distance = f.distance;
+    if (f.has("--light-radius"))
+        s.light_radius = f.light_radius;
     if (f.has("--animation-frames"))
         s.animation_frames = f.animation_frames;
     s.backend = parse_backend(f.backend);
@@ -264,6 +267,12 @@ Action add_compare_command(CLI::App& app) {
                             "Camera distance" + defaults([](const SweepSpec& s) {
                                 return fmt::format("{:g}", s.distance);
                             })));
+    add(compare->add_option(
+        "--light-radius", flags->light_radius,
+        "Angular radius of the light's disk, degrees in [0, 30]: truth's shadow rays sample it, "
+        "so its shadows are soft and the shadows variants' mismatch counts the penumbrae (the "
+        "techniques' shadow methods test the disk's centre)" +
+            defaults([](const SweepSpec& s) { return fmt::format("{:g}", s.light_radius); })));
     add(compare->add_option(
         "--animation-frames", flags->animation_frames,
         "Frames of each orbit animation, 0 = none" +

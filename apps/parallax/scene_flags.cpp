@@ -131,6 +131,11 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
     add(app.add_option("--light", light,
                        "Light: dir:x,y,z (towards the light, nonzero) or point:x,y,z, coordinates "
                        "in [-10000, 10000], optional 4th number = intensity in [0, 1e6]"));
+    add(app.add_option("--light-radius", light_radius,
+                       "Angular radius of a directional light's disk, degrees in [0, 30] (0: a "
+                       "point direction): truth's shadows are soft, its shadow rays sampling the "
+                       "disk; the techniques' shadow methods test its centre")
+            ->capture_default_str());
     add_parameter_flags(app, *this);
     add(app.add_option("--height-lod", height_lod,
                        "Mip level of the techniques' height fetches (shading keeps the footprint's "
@@ -322,6 +327,8 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         s.camera.fov_y_deg = fov;
     if (has("--light", {"light."}))
         s.light = parse_light(light);
+    if (has("--light-radius", {"light.angular_radius"}))
+        s.light.angular_radius_deg = light_radius;
     for (const TechniqueParameter& p : technique_parameters()) {
         if (has(p.flag, {p.key})) {
             set_parameter_value(p, s, parameter_value(p, parameters));

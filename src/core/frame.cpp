@@ -42,7 +42,7 @@ void write_covered(Frame& frame, std::size_t i, const CoveredPixel& p) {
     frame.depth[i] = p.depth;
     frame.mask[i] = 1.0f;
     frame.fetches[i] = float(p.fetches);
-    frame.shadow[i] = p.shadowed ? 1.0f : 0.0f;
+    frame.shadow[i] = p.shadow;
 }
 
 void finish_stats(Frame& frame, std::int64_t shading_fetches) {

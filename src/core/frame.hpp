@@ -31,7 +31,9 @@ struct Frame {
     std::vector<float> depth;    // eye distance to the seen point, world units
     std::vector<float> mask;     // 1 where the mesh covers the pixel centre
     std::vector<float> fetches;  // technique fetches spent at the pixel
-    std::vector<float> shadow;   // 1 where the seen point is in shadow (self-shadowing), else 0
+    std::vector<float> shadow;   // the fraction of the light the seen point does not see
+                                 // (self-shadowing): 0 or 1 for a point light; between them in
+                                 // truth's penumbrae of a disk light (Light::angular_radius_deg)
     FrameStats stats;
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
@@ -50,7 +52,7 @@ struct CoveredPixel {
     glm::vec2 uv{0.0f};     // seen uv, unwrapped
     float depth = 0.0f;     // eye distance to the seen point
     int fetches = 0;        // technique fetches (0 for truth, which finds its hit without them)
-    bool shadowed = false;  // the seen point is self-shadowed
+    float shadow = 0.0f;    // Frame::shadow: the fraction of the light hidden from it
     int shading_fetches = 0;
 };
 

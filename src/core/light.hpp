@@ -19,6 +19,10 @@ struct Light {
     glm::vec3 color{1.0f};  // linear RGB
     // directional: radiance scale; point: radiant intensity, so radiance falls off as 1/d².
     float intensity = 1.0f;
+    // directional: the angular radius of the light's disk (the sun's is 0.27°), degrees; 0 is a
+    // point direction, whose shadows are hard. Truth samples the disk with its shadow rays
+    // (docs/truth.md, "Area light"); the techniques' shadow methods still test its centre.
+    float angular_radius_deg = 0.0f;
 };
 
 // Both from shaders/common/lighting.glsl (the GPU runs the same): a point light closer than

@@ -23,7 +23,8 @@ json scene_to_json(const SceneDescription& s) {
     json light = {{"type", s.light.kind == Light::Kind::point ? "point" : "directional"},
                   {"vector", {s.light.vector.x, s.light.vector.y, s.light.vector.z}},
                   {"color", {s.light.color.r, s.light.color.g, s.light.color.b}},
-                  {"intensity", s.light.intensity}};
+                  {"intensity", s.light.intensity},
+                  {"angular_radius", s.light.angular_radius_deg}};
     json scene = {{"material", material},
                   {"mesh", s.mesh},
                   {"mesh_segments", s.mesh_segments},
@@ -215,6 +216,7 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
         }
         l.read("color", s.light.color);
         l.read("intensity", s.light.intensity);
+        l.read("angular_radius", s.light.angular_radius_deg);
     }
     if (r.has("technique")) {
         std::string name;

@@ -167,6 +167,12 @@ void check_light(const Light& light, const Checker& c) {
               fmt::format("linear RGB in [0, {}]", kMaxLightColor), vec3_text(light.color));
     c.in_range(light.intensity, 0.0f, kMaxLightIntensity, "--light", "light.intensity",
                "an intensity");
+    c.in_range(light.angular_radius_deg, 0.0f, kMaxLightAngularRadius, "--light-radius",
+               "light.angular_radius", "an angular radius (degrees)");
+    c.require(light.kind == Light::Kind::directional || light.angular_radius_deg == 0.0f,
+              "--light-radius", "light.angular_radius",
+              "0 for a point light (only a directional light has a disk yet)",
+              fmt::format("{}", light.angular_radius_deg));
 }
 
 // In table order, so a parameter's `at_least` is checked before the one that depends on it.

@@ -43,6 +43,8 @@ inline constexpr float kMaxCoordinate = 1.0e4f;
 // d >= MIN_LIGHT_DISTANCE) stays finite.
 inline constexpr float kMaxLightColor = 1000.0f;
 inline constexpr float kMaxLightIntensity = 1.0e6f;
+// A directional light's angular radius, degrees: a disk up to 60° across (the sun is 0.53°).
+inline constexpr float kMaxLightAngularRadius = 30.0f;
 
 // Peak memory of one CPU frame per pixel, render and the PNG + EXR + sidecar writes included:
 // measured 84 bytes (peak RSS of `render` at 1024² and 2048², pom and truth, the difference

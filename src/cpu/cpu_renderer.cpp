@@ -80,8 +80,9 @@ void render_cpu(const Scene& scene, Frame& frame) {
                     write_background(frame, i);
                     continue;
                 }
-                write_covered(frame, i,
-                              {r.color, r.uv, r.depth, fetches, r.shadowed, r.shading_fetches});
+                write_covered(
+                    frame, i,
+                    {r.color, r.uv, r.depth, fetches, r.shadowed ? 1.0f : 0.0f, r.shading_fetches});
                 tile_shading_fetches += r.shading_fetches;
             }
         }

@@ -51,7 +51,7 @@ struct Sums {
     std::int64_t either = 0;
     std::int64_t exactly_one = 0;
     std::int64_t over_1_texel = 0;
-    std::int64_t shadow_differs = 0;
+    double shadow_difference = 0.0;  // the sum of |shadow a - shadow b|
     double uv_sum = 0.0;
     double uv_max = 0.0;
     double color_squared = 0.0;
@@ -61,19 +61,16 @@ struct Sums {
         either += s.either;
         exactly_one += s.exactly_one;
         over_1_texel += s.over_1_texel;
-        shadow_differs += s.shadow_differs;
+        shadow_difference += s.shadow_difference;
         uv_sum += s.uv_sum;
         uv_max = std::max(uv_max, s.uv_max);
         color_squared += s.color_squared;
     }
 };
 
-// mask and shadow hold 0 or 1; 0.5 splits them whatever rounding a file round trip adds.
+// mask holds 0 or 1; 0.5 splits them whatever rounding a file round trip adds.
 bool covers(float mask) {
     return mask > 0.5f;
-}
-bool in_shadow(float shadow) {
-    return shadow > 0.5f;
 }
 
 // The texture repeats with period 1 in uv, so whole periods of difference are no error. floor
@@ -111,8 +108,12 @@ Sums compare_pixels(const Frame& a, const Frame& b, glm::dvec2 texels, std::size
             s.uv_sum += error;
             s.uv_max = std::max(s.uv_max, double(error));
             s.over_1_texel += error > 1.0f;
-            shadow_differs = in_shadow(a.shadow[i]) != in_shadow(b.shadow[i]);
-            s.shadow_differs += shadow_differs;
+            // Fractions of the light hidden: 0 or 1 for a point light, where the difference is
+            // whether they differ; a penumbra's partial values count by how much.
+            const float shadow_difference =
+                std::abs(std::clamp(a.shadow[i], 0.0f, 1.0f) - std::clamp(b.shadow[i], 0.0f, 1.0f));
+            s.shadow_difference += shadow_difference;
+            shadow_differs = shadow_difference > 0.5f;
         }
         out.uv_error[i] = error;
 
@@ -218,7 +219,7 @@ FrameMetrics compare_frames(const Frame& technique, const Frame& truth, glm::ive
         m.uv_mean = total.uv_sum / n;
         m.uv_max = total.uv_max;
         m.uv_over_1_texel = double(total.over_1_texel) / n;
-        m.shadow_mismatch = double(total.shadow_differs) / n;
+        m.shadow_mismatch = total.shadow_difference / n;
         scratch.compared.clear();
         for (float e : uv_error) {
             if (e >= 0.0f) {

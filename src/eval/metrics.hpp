@@ -20,10 +20,12 @@ struct PixelErrors {
     std::vector<float> uv_error_texels;
     std::vector<std::uint8_t> coverage_mismatch;  // 1: exactly one of the two covers it
     std::vector<float> color_error;               // |delta| of display-encoded RGB, max channel
-    std::vector<std::uint8_t> shadow_mismatch;    // 1: both cover it, shadow AOVs differ
+    std::vector<std::uint8_t> shadow_mismatch;    // 1: both cover it, shadow AOVs differ by more
+                                                  // than half the light
 };
 
-// A pixel is covered where mask > 0.5, in shadow where shadow > 0.5. Colour is compared as the
+// A pixel is covered where mask > 0.5; its shadow is the fraction of the light hidden from it.
+// Colour is compared as the
 // PNG holds it: color_for_display's sRGB encoding, clamped to [0, 1] (not rounded to 8 bits).
 struct FrameMetrics {
     std::int64_t compared_pixels = 0;  // covered by both
@@ -36,7 +38,8 @@ struct FrameMetrics {
     double color_rmse = 0.0;           // display-encoded RGB in [0, 1], all pixels and channels
     double color_psnr = 0.0;           // dB, 10 log10(1 / MSE), capped at 99 (identical: 99)
     double color_ssim = 0.0;           // mean SSIM of Rec. 709 luminance, 11x11 Gaussian window
-    double shadow_mismatch = 0.0;      // fraction of compared pixels
+    double shadow_mismatch = 0.0;      // mean over compared pixels of |shadow a - shadow b|:
+                                       // the fraction whose shadow differs, for point lights
     double mean_fetches = 0.0;         // the technique's, per covered pixel
     int max_fetches = 0;               // the technique's, at any covered pixel
     double wall_seconds = 0.0;         // the technique's frame time

@@ -123,6 +123,7 @@ SceneDescription view_description(const SweepSpec& spec, const std::string& mate
     d.camera.yaw_deg = spec.yaw;
     d.camera.pitch_deg = elevation;
     d.camera.distance = spec.distance;
+    d.light.angular_radius_deg = spec.light_radius;
     return d;
 }
 
@@ -385,6 +386,7 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
         {"yaw", s.yaw},
         {"distance", s.distance},
         {"depth_scale", s.depth_scale},
+        {"light_radius", s.light_radius},
         {"material_size", s.material_size},
         {"animation_frames", s.animation_frames},
         {"animation_size", {s.animation_width, s.animation_height}},

@@ -39,8 +39,11 @@ struct SweepSpec {
     float yaw = 30.0f;  // camera azimuth, degrees (docs/conventions.md, OrbitCamera)
     float distance = 3.2f;
     float depth_scale = 0.05f;  // uv units
-    int material_size = 128;    // texels per side of each built-in material
-    int animation_frames = 0;   // orbit animation length; 0: none
+    // The scene's light's angular radius, degrees (Light::angular_radius_deg): 0 a point
+    // direction; above, truth's shadows are soft and the shadow mismatch counts the penumbrae.
+    float light_radius = 0.0f;
+    int material_size = 128;   // texels per side of each built-in material
+    int animation_frames = 0;  // orbit animation length; 0: none
     int animation_width = 240;
     int animation_height = 135;
     Backend backend = Backend::cpu;  // technique frames and their animations

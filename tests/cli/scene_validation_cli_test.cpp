@@ -91,6 +91,10 @@ TEST_F(SceneValidation, LightMaterialAndTilingAreChecked) {
     refuse_scene(R"({"light":{"color":[1e39,1,1]}})", {"'light.color'", "range of a float"});
     refuse_scene(R"({"material":{"height":"h.png"}})", {"'material.height'", "albedo"});
     refuse_render("--uv-tiling 1e-30", {"--uv-tiling", "[0.001, 1000]"});
+    // A disk light: an angular radius in [0, 30] degrees, and only for a directional light.
+    refuse_scene(R"({"light":{"angular_radius":45}})", {"'light.angular_radius'", "[0, 30]"});
+    refuse_render("--light-radius -1", {"--light-radius", "[0, 30]"});
+    refuse_render("--light point:0,2,0 --light-radius 2", {"--light-radius", "point light"});
 }
 
 // Item 10: 16384x16384 (~22 GB) was accepted on a 24 GB machine. The budget is set here, so

@@ -343,6 +343,21 @@ TEST(CompareFrames, ShadowMismatchIsAFractionOfComparedPixels) {
     EXPECT_EQ(maps.shadow_mismatch[15], 0);
 }
 
+// Under a disk light the shadow AOV is a share of the light (truth's penumbrae): the mismatch is
+// the mean |difference| over compared pixels, so a hard 1 against a penumbra's 0.25 costs 0.75
+// of a pixel, and the per-pixel map marks differences of more than half the light.
+TEST(CompareFrames, ShadowMismatchCountsAPenumbraByTheShareOfLight) {
+    Frame technique = covered(2, 2);
+    Frame truth = covered(2, 2);
+    truth.shadow = {0.25f, 0.5f, 1.0f, 0.0f};
+    technique.shadow = {1.0f, 0.5f, 0.75f, 0.0f};
+    PixelErrors maps;
+    const FrameMetrics m = compare_frames(technique, truth, {64, 64}, &maps);
+    EXPECT_DOUBLE_EQ(m.shadow_mismatch, (0.75 + 0.0 + 0.25 + 0.0) / 4.0);  // exact binary fractions
+    EXPECT_EQ(maps.shadow_mismatch[0], 1);
+    EXPECT_EQ(maps.shadow_mismatch[2], 0);
+}
+
 // Errors k = 1..n texels in a scrambled pixel order (u shifts of k / 256 are exact in float).
 FrameMetrics errors_one_to(int n) {
     Frame truth = covered(n, 1);

@@ -1,8 +1,12 @@
 // Truth's shadow rays on a tall block: points on the floor behind it (away from a low light)
 // are shadowed, points beside it, in front of it, on its top or beyond the shadow's end are
-// not, and with shadows on the colour there drops to ambient. Every point is derived by hand
-// from the block's shape and the light.
+// not, and with shadows on the colour there drops to ambient. A disk light hides the share of
+// the disk behind the horizon or the block's edge. Every point and share is derived by hand from
+// the block's shape and the light.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -120,6 +124,82 @@ TEST(TruthShadow, PointLightShadowRaysStopAtTheLight) {
     const std::size_t before_light = pixel_of(scene.description, {0.05f, kFloor, 0.5f});
     EXPECT_EQ(f.shadow[behind], 1.0f);        // exact: 0 or 1
     EXPECT_EQ(f.shadow[before_light], 0.0f);  // exact: 0 or 1
+}
+
+// A disk light (angular radius α, Light::angular_radius_deg) whose centre stands e above the
+// horizon of a flat floor: the floor itself hides the part of the disk below the horizon, for a
+// disk (α small) the segment below a chord x = e / α radii from its centre,
+// (acos x - x sqrt(1 - x^2)) / pi of it. truth's 64 rays (32 opposite pairs on Vogel's spiral)
+// give any straight edge's share to within 0.05 (measured over every offset and direction of
+// the edge; 0.011 on average), an edge through the centre exactly.
+double hidden_below_chord(double x) {
+    x = std::clamp(x, -1.0, 1.0);
+    return (std::acos(x) - x * std::sqrt(1.0 - x * x)) / std::numbers::pi;
+}
+
+Light disk_light(double elevation_deg, float radius_deg) {
+    const double e = elevation_deg * std::numbers::pi / 180.0;
+    Light light = directional({float(-std::cos(e)), float(std::sin(e)), 0.0f});
+    light.angular_radius_deg = radius_deg;
+    return light;
+}
+
+TEST(TruthShadow, ADiskLightHalfBelowTheHorizonHidesTheSegmentBelowIt) {
+    SceneDescription d;
+    d.mesh = "plane";
+    d.width = 32;
+    d.height = 24;
+    d.camera.pitch_deg = 90.0f;
+    d.camera.distance = 3.0f;
+    d.depth_scale = kDepth;
+    for (const double e : {0.0, 5.0, -5.0, 2.0, 9.0, 12.0, -12.0}) {
+        d.light = disk_light(e, 10.0f);
+        const Scene scene = testing::constant_height_scene(d, 0.5f);
+        const Frame f = render_truth(scene, TruthScene(scene));
+        const double expected = hidden_below_chord(e / 10.0);
+        const double tolerance = e == 0.0 ? 1e-3 : 0.05;
+        const std::size_t centre = pixel_of(d, {0.0f, -0.5f * kDepth, 0.0f});
+        ASSERT_EQ(f.mask[centre], 1.0f);
+        std::printf("disk 10° at %5.1f°: hidden %.4f, segment %.4f\n", e, f.shadow[centre],
+                    expected);
+        EXPECT_NEAR(f.shadow[centre], expected, tolerance) << "elevation " << e;
+    }
+}
+
+// The block's shadow under a disk of radius 5° at the centre's elevation 26.6° (tan = 1/2): the
+// block's top edge, where the bilinear field starts to fall at its last full texel's centre
+// (x_e = 39.5 / 64 - 1, 0.25 above the floor), stands at elevation β = atan(0.25 / (x - x_e))
+// seen from floor point x and hides the part of the disk below it, the segment of
+// (centre - β) / α radii. The edge is a straight line across the disk up to its turn over ±5° of
+// azimuth (0.4 % of the height): the same 0.05 as above.
+TEST(TruthShadow, ADiskLightsPenumbraFollowsTheBlocksEdge) {
+    const double centre = std::atan(0.5);
+    const double radius = 5.0 * std::numbers::pi / 180.0;
+    const Light light = disk_light(centre * 180.0 / std::numbers::pi, 5.0f);
+    const Scene scene = block_scene(light, true);
+    const Frame f = render_truth(scene, TruthScene(scene));
+    const double edge = 39.5 / 64.0 - 1.0;
+    // Floor points in the hard shadow, out of it, where the edge crosses the disk's centre, and
+    // where it stands half a radius below it; each is judged at its pixel's own seen point
+    // (a pixel is 0.034 wide here: 0.8° of the edge's elevation).
+    int penumbra = 0;
+    for (const float x :
+         {-0.1f, 0.3f, float(edge + 0.5), float(edge + 0.25 / std::tan(centre - 0.5 * radius))}) {
+        const std::size_t i = pixel_of(scene.description, {x, kFloor, 0.5f});
+        ASSERT_EQ(f.mask[i], 1.0f);
+        const double seen_x = double(f.u[i]) - 1.0;  // the plane's u = x + 1
+        const double edge_elevation = std::atan(0.25 / (seen_x - edge));
+        const double expected = hidden_below_chord((centre - edge_elevation) / radius);
+        std::printf("block, disk 5°, floor x %6.3f: hidden %.4f, segment %.4f\n", seen_x,
+                    f.shadow[i], expected);
+        EXPECT_NEAR(f.shadow[i], expected, 0.05) << "x " << seen_x;
+        penumbra += expected > 0.05 && expected < 0.95;
+        // The colour keeps the visible share of the light's diffuse term.
+        const float ambient = 0.12f * 0.5f;
+        const float diffuse = 0.5f * std::sin(std::atan(0.5f));
+        EXPECT_NEAR(f.color.samples[i * 3], ambient + (1.0f - f.shadow[i]) * diffuse, 1e-3f);
+    }
+    EXPECT_EQ(penumbra, 2) << "two of the points must lie in the penumbra";
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/light.hpp"
+#include "core/scene.hpp"
 
 namespace parallax {
 namespace {
@@ -97,6 +98,18 @@ TEST(ParseLight, RejectsWithFlag) {
             EXPECT_NE(message.find(quoted(bad)), std::string::npos) << message;
         }
     }
+}
+
+// A disk light's angular radius (docs/truth.md, "Area light") travels with the scene: its JSON,
+// a frame's sidecar, carries it back exactly; a light without the key is a point direction.
+TEST(Light, TheDisksAngularRadiusRoundTripsThroughTheSceneJson) {
+    SceneDescription s;
+    s.light.angular_radius_deg = 2.5f;
+    const SceneDescription back = scene_from_json(scene_to_json(s), SceneDescription{}, "test");
+    EXPECT_EQ(back.light.angular_radius_deg, 2.5f);
+    const SceneDescription plain = scene_from_json(
+        nlohmann::json::parse(R"({"light":{"vector":[0,1,0]}})"), SceneDescription{}, "test");
+    EXPECT_EQ(plain.light.angular_radius_deg, 0.0f);
 }
 
 }  // namespace
