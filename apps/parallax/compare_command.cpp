@@ -269,9 +269,9 @@ Action add_compare_command(CLI::App& app) {
                             })));
     add(compare->add_option(
         "--light-radius", flags->light_radius,
-        "Angular radius of the light's disk, degrees in [0, 30]: truth's shadow rays sample it, "
-        "so its shadows are soft and the shadows variants' mismatch counts the penumbrae (the "
-        "techniques' shadow methods test the disk's centre)" +
+        "Angular radius of the light's disk, degrees in [0, 30]: truth's shadow rays sample it "
+        "and the shadows variants' mismatch counts the penumbrae (steep, pom, relief and secant "
+        "shade soft ones, the other techniques test the disk's centre)" +
             defaults([](const SweepSpec& s) { return fmt::format("{:g}", s.light_radius); })));
     add(compare->add_option(
         "--animation-frames", flags->animation_frames,

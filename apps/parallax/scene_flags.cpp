@@ -133,8 +133,8 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
                        "in [-10000, 10000], optional 4th number = intensity in [0, 1e6]"));
     add(app.add_option("--light-radius", light_radius,
                        "Angular radius of a directional light's disk, degrees in [0, 30] (0: a "
-                       "point direction): truth's shadows are soft, its shadow rays sampling the "
-                       "disk; the techniques' shadow methods test its centre")
+                       "point direction): truth's shadow rays sample the disk, steep, pom, relief "
+                       "and secant shade a soft penumbra, the other techniques test its centre")
             ->capture_default_str());
     add_parameter_flags(app, *this);
     add(app.add_option("--height-lod", height_lod,

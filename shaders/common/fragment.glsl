@@ -47,7 +47,7 @@ FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint 
     r.uv = hit.uv;
     r.depth = 0.0f;
     r.fetches = hit.fetches;
-    r.shadowed = false;
+    r.shadow = 0.0f;
     r.shading_fetches = 0;
     if (!hit.hit) {
         return r;
@@ -63,8 +63,17 @@ FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint 
     s.light_ts = surface_to_tangent(f, light_direction(light, seen));
     s.light_radiance = light_radiance(light, seen);
     if (shadows) {
-        r.shadowed = technique_in_shadow(material, baked, hit, s.light_ts, p, r.fetches);
-        s.light_visibility = r.shadowed ? 0.0f : 1.0f;
+        // A disk light's soft shadows for the techniques whose own method is the light march
+        // (the same samples); a point light or direction, and the other techniques, their own
+        // hard test of the light's centre.
+        if (light.angular_radius > 0.0f && p.soft_shadows) {
+            r.shadow = soft_shadow_hidden(material, hit, s.light_ts, light.angular_radius, p,
+                                          r.fetches);
+        } else {
+            r.shadow =
+                technique_in_shadow(material, baked, hit, s.light_ts, p, r.fetches) ? 1.0f : 0.0f;
+        }
+        s.light_visibility = 1.0f - r.shadow;
     }
     r.color = shade_blinn_phong(material, hit.uv, p.lod, s, r.shading_fetches);
     r.depth = f.eye_distance + below;

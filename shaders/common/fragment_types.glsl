@@ -25,6 +25,6 @@ struct FragmentResult {
     vec2 uv;     // the seen uv, unwrapped
     float depth;  // eye distance to the seen point
     int fetches;
-    bool shadowed;
+    float shadow;  // the share of the light hidden from the seen point (0 without shadows)
     int shading_fetches;
 };

@@ -30,6 +30,9 @@ struct TechniqueParams {
     vec3 shape_ts;      // set per pixel: the base surface's shape operator (xx, xy, yy) in the
                         // tangent frame, 1/uv units (mesh.hpp); vdm's curvature and the curved
                         // shell read it
+    bool soft_shadows;  // under a disk light (LightParams.angular_radius > 0) the shadows are
+                        // common/soft_shadow.glsl's: the techniques whose own method is the
+                        // light march (steep, pom, relief, secant); the others keep theirs
     int silhouettes;    // the searches (steep to relaxed-cone, not vdm): 1 marches in a shell
                         // curved with the base (common/curved_shell.glsl), whose ray may miss:
                         // silhouettes
@@ -72,4 +75,6 @@ struct LightParams {
     int kind;
     vec3 vector;
     vec3 radiance;
+    float angular_radius;  // LIGHT_DIRECTIONAL: the disk's angular radius, radians; 0: a point
+                           // direction (hard shadows; common/soft_shadow.glsl)
 };

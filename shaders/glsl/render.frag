@@ -48,5 +48,5 @@ void main() {
     }
     o_color = vec4(r.color, 1.0f);
     o_aov0 = vec4(r.uv, r.depth, 1.0f);
-    o_aov1 = vec4(float(r.fetches), r.shadowed ? 1.0f : 0.0f, float(r.shading_fetches), 0.0f);
+    o_aov1 = vec4(float(r.fetches), r.shadow, float(r.shading_fetches), 0.0f);
 }

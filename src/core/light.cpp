@@ -25,6 +25,8 @@ shader::LightParams light_params(const Light& light) {
     p.kind = light.kind == Light::Kind::point ? shader::LIGHT_POINT : shader::LIGHT_DIRECTIONAL;
     p.vector = light.vector;
     p.radiance = light.color * light.intensity;
+    p.angular_radius =
+        light.kind == Light::Kind::directional ? glm::radians(light.angular_radius_deg) : 0.0f;
     return p;
 }
 

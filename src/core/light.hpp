@@ -21,7 +21,8 @@ struct Light {
     float intensity = 1.0f;
     // directional: the angular radius of the light's disk (the sun's is 0.27°), degrees; 0 is a
     // point direction, whose shadows are hard. Truth samples the disk with its shadow rays
-    // (docs/truth.md, "Area light"); the techniques' shadow methods still test its centre.
+    // (docs/truth.md, "Area light"); steep, pom, relief and secant shade soft shadows from the
+    // field's horizon (common/soft_shadow.glsl), the other techniques test the disk's centre.
     float angular_radius_deg = 0.0f;
 };
 

@@ -297,6 +297,7 @@ shader::TechniqueParams technique_params(const SceneDescription& s) {
     copy_parameters(s, p);
     p.technique = int(s.technique);
     p.layered = technique_info(s.technique).height_search == HeightSearch::layers;
+    p.soft_shadows = has_soft_shadows(technique_info(s.technique));
     p.shape_ts = glm::vec3(0.0f);
     return p;
 }

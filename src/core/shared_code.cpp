@@ -118,6 +118,7 @@ TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, Techni
                   const BakedData& baked) {
     p.technique = int(t);
     p.layered = technique_info(t).height_search == HeightSearch::layers;
+    p.soft_shadows = has_soft_shadows(technique_info(t));
     return trace_technique(material, baked, uv, view_ts, p);
 }
 

@@ -34,6 +34,11 @@ bool vdm_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 li
 bool height_march_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
                             TechniqueParams p, INOUT(int) fetches);
 
+// shaders/common/soft_shadow.glsl: a disk light's soft shadows, for every technique.
+float disk_share_below(float x);
+float soft_shadow_hidden(sampler2D material, TraceResult hit, vec3 light_ts, float radius,
+                         TechniqueParams p, INOUT(int) fetches);
+
 // shaders/techniques/sphere_trace.glsl: the volume's lower bound on the distance to the surface.
 float distance_bound(DistanceVolume volume, vec2 uv, float height, float depth_scale,
                      INOUT(int) fetches);

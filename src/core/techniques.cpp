@@ -1,5 +1,7 @@
 #include "core/techniques.hpp"
 
+#include <string_view>
+
 #include "core/error.hpp"
 
 namespace parallax {
@@ -22,6 +24,11 @@ std::vector<TechniqueInfo> material_only_techniques() {
         }
     }
     return techniques;
+}
+
+bool has_soft_shadows(const TechniqueInfo& technique) {
+    return technique.shadow_method != nullptr &&
+           std::string_view(technique.shadow_method) == "march";
 }
 
 const TechniqueInfo& technique_info(Technique t) {

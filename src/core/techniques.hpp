@@ -76,6 +76,9 @@ struct TechniqueInfo {
 };
 
 std::span<const TechniqueInfo> all_techniques();
+// Whether a disk light's shadows are soft for it (common/soft_shadow.glsl, TechniqueParams::
+// soft_shadows): its own method is the light march, whose samples the soft method reads.
+bool has_soft_shadows(const TechniqueInfo& technique);
 // The techniques written in the shared GLSL/C++ code: all but `truth`.
 std::vector<TechniqueInfo> shader_techniques();
 // The shared-code techniques that read nothing but the material (no baked data; not `truth`).

@@ -82,7 +82,7 @@ void render_cpu(const Scene& scene, Frame& frame) {
                 }
                 write_covered(
                     frame, i,
-                    {r.color, r.uv, r.depth, fetches, r.shadowed ? 1.0f : 0.0f, r.shading_fetches});
+                    {r.color, r.uv, r.depth, fetches, r.shadow, r.shading_fetches});
                 tile_shading_fetches += r.shading_fetches;
             }
         }

@@ -226,6 +226,7 @@ void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set
     }
     glUniform1i(at("u_params.technique"), p.technique);
     glUniform1i(at("u_params.layered"), p.layered ? 1 : 0);
+    glUniform1i(at("u_params.soft_shadows"), p.soft_shadows ? 1 : 0);
     glUniform3fv(at("u_params.shape_ts"), 1, &p.shape_ts[0]);
 
     const shader::ShadingInputs s = frame_shading_inputs(scene);
@@ -266,6 +267,7 @@ void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set
     glUniform1i(at("u_light.kind"), light.kind);
     glUniform3fv(at("u_light.vector"), 1, &light.vector[0]);
     glUniform3fv(at("u_light.radiance"), 1, &light.radiance[0]);
+    glUniform1f(at("u_light.angular_radius"), light.angular_radius);
 }
 
 // Every member of u_baked stays in the program (the fragment pipeline passes the whole struct),

@@ -73,16 +73,24 @@ void expect_parity(const Parity& p, const std::string& where) {
     EXPECT_GE(p.psnr, 40.0) << where;
 }
 
+// The view every parity test renders: a 128² built-in material, 160x90, the camera `pitch`
+// degrees above the plane.
+SceneDescription parity_view(const std::string& mesh, const std::string& material, float pitch) {
+    SceneDescription d;
+    d.mesh = mesh;
+    d.material.builtin = material;
+    d.material.builtin_size = 128;
+    d.width = 160;
+    d.height = 90;
+    d.camera.pitch_deg = pitch;
+    return d;
+}
+
 TEST(GpuParity, EveryTechniqueOnEveryMesh) {
     std::printf("GPU: %s\n", gpu().renderer().c_str());
     std::int64_t shadowed_pixels = 0;  // vdm --shadows, all meshes
     for (const std::string& mesh : mesh_names()) {
-        SceneDescription d;
-        d.mesh = mesh;
-        d.material.builtin_size = 128;
-        d.width = 160;
-        d.height = 90;
-        d.camera.pitch_deg = 25.0f;
+        SceneDescription d = parity_view(mesh, "bricks", 25.0f);
         Scene scene = build_scene(d);
         // vdm with a small table (64² texels, 2 groups of components): parity, not accuracy,
         // is tested.
@@ -139,12 +147,7 @@ TEST(GpuParity, EveryTechniqueOnEveryMesh) {
 // the CPU frame covers fewer pixels than the flat shell's.
 TEST(GpuParity, CurvedShellSilhouettes) {
     for (const std::string mesh : {"sphere", "cylinder", "torus"}) {
-        SceneDescription d;
-        d.mesh = mesh;
-        d.material.builtin_size = 128;
-        d.width = 160;
-        d.height = 90;
-        d.camera.pitch_deg = 10.0f;
+        SceneDescription d = parity_view(mesh, "bricks", 10.0f);
         d.depth_scale = 0.1f;
         Scene scene = build_scene(d);
         testing::attach_small_distance(scene);  // sphere-trace's
@@ -175,6 +178,49 @@ TEST(GpuParity, CurvedShellSilhouettes) {
     }
 }
 
+// A disk light's soft shadows (common/soft_shadow.glsl) on both sides: the shadow AOV holds the
+// share of the light hidden, and the two frames' shares agree (mean |difference| over the pixels
+// both cover, the shadow mismatch, below 0.005) within the same bounds as above; a technique
+// that keeps its hard method under the disk (maxmip) draws no penumbra on either side.
+TEST(GpuParity, SoftShadowsUnderADiskLight) {
+    for (const std::string mesh : {"plane", "sphere"}) {
+        SceneDescription d = parity_view(mesh, "spikes", 30.0f);
+        d.shadows = true;
+        d.light.vector = glm::normalize(glm::vec3(-1.0f, 0.4f, 0.3f));
+        d.light.angular_radius_deg = 5.0f;
+        Scene scene = build_scene(d);
+        testing::attach_max_pyramid(scene);
+        const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        for (const Technique t : {Technique::pom, Technique::maxmip}) {
+            scene.description.technique = t;
+            const Frame cpu = render_cpu(scene);
+            const Frame g = gpu().render(scene);
+            const std::string where = mesh + "/" + technique_info(t).name + " --light-radius 5";
+            double difference = 0.0;
+            std::int64_t both = 0, penumbra = 0;
+            for (std::size_t i = 0; i < cpu.mask.size(); ++i) {
+                if (cpu.mask[i] > 0.5f && g.mask[i] > 0.5f) {
+                    difference += std::abs(cpu.shadow[i] - g.shadow[i]);
+                    ++both;
+                    penumbra += cpu.shadow[i] > 0.01f && cpu.shadow[i] < 0.99f;
+                }
+            }
+            std::printf("%-32s penumbra pixels %lld, mean shadow difference %.5f\n", where.c_str(),
+                        static_cast<long long>(penumbra),
+                        difference / double(std::max<std::int64_t>(both, 1)));
+            // pom's own method is the light march, whose soft form runs under a disk; maxmip
+            // keeps its exact hard walk (TechniqueParams::soft_shadows), on both sides.
+            if (t == Technique::maxmip) {
+                EXPECT_EQ(penumbra, 0) << where;
+            } else {
+                EXPECT_GT(penumbra, 100) << where;
+            }
+            EXPECT_LT(difference / double(std::max<std::int64_t>(both, 1)), 0.005) << where;
+            expect_parity(parity(cpu, g, texels), where);
+        }
+    }
+}
+
 // Every height LOD policy picks the same level on both sides (pixel_height_lod, called by the
 // CPU's fragment setup and by render.frag), within the bounds above, for every technique with
 // height fetches: layered (the step divided by the layers, TECHNIQUE_LAYERED on the GPU) and
@@ -182,13 +228,7 @@ TEST(GpuParity, CurvedShellSilhouettes) {
 // this grazing view the policies' frames differ from each other.
 TEST(GpuParity, EveryHeightLodPolicy) {
     for (const std::string mesh : {"plane", "sphere"}) {
-        SceneDescription d;
-        d.mesh = mesh;
-        d.material.builtin = "spikes";
-        d.material.builtin_size = 128;
-        d.width = 160;
-        d.height = 90;
-        d.camera.pitch_deg = 15.0f;
+        SceneDescription d = parity_view(mesh, "spikes", 15.0f);
         d.min_layers = d.max_layers = 8;  // steps of ~3 texels: `step` reads level ~1.6
         Scene scene = build_scene(d);
         testing::attach_small_distance(scene);  // sphere-trace's
