@@ -33,7 +33,8 @@ VdmQuantization parse_quantization(const std::string& name) {
 
 std::function<void(BakeSettings&, bool)> add_vdm_flags(CLI::App& vdm) {
     auto flags = std::make_shared<VdmFlags>();
-    vdm.add_option("--size", flags->layout.size, "Table texels per side (ray origins)")
+    // Not --size: that is an image's WxH in every other command (issue 14, one CLI grammar).
+    vdm.add_option("--table-size", flags->layout.size, "Table texels per side (ray origins)")
         ->capture_default_str();
     vdm.add_option("--polar", flags->layout.polar_count, "Polar angle samples, 0 to --max-polar")
         ->capture_default_str();

@@ -86,7 +86,7 @@ void check_triangles(const VdmLayout& layout, int vertices_per_texel) {
         if (triangles > double(kMaxMeshTriangles)) {
             throw Error(fmt::format(
                 "vdm bake: at curvature {:.3g}, --max-polar {:.4g} degrees and --depth-scale {} "
-                "rays travel up to {:.3g} uv, so a bake mesh at --size {} would need {:.3g} "
+                "rays travel up to {:.3g} uv, so a bake mesh at --table-size {} would need {:.3g} "
                 "triangles, more than {}; lower one of them",
                 c, double(layout.max_polar) * 180.0 / kPi, layout.depth_scale, reach, layout.size,
                 triangles, double(kMaxMeshTriangles)));
@@ -172,7 +172,7 @@ void bake_all(const Texture2D& material, const VdmBakeOptions& options, VdmRawTa
 void validate(const VdmLayout& layout) {
     const auto fail = [](const std::string& message) { throw Error("vdm bake: " + message); };
     if (!(layout.size >= 8 && layout.size <= 1024)) {
-        fail(fmt::format("--size must be in [8, 1024] texels, got {}", layout.size));
+        fail(fmt::format("--table-size must be in [8, 1024] texels, got {}", layout.size));
     }
     if (!(layout.polar_count >= 2 && layout.polar_count <= 64)) {
         fail(fmt::format("--polar must be in [2, 64], got {}", layout.polar_count));
@@ -201,7 +201,7 @@ void validate(const VdmLayout& layout) {
                          double(layout.column_count() + layout.silhouette_column_count()) * 4.0;
     if (bytes > kMaxTableBytes) {
         fail(fmt::format(
-            "the raw table at --size {} with --polar {} x --azimuths {} x --curvatures {} "
+            "the raw table at --table-size {} with --polar {} x --azimuths {} x --curvatures {} "
             "would take {:.3g} GB, more than {:.3g} GB; lower one of them",
             layout.size, layout.polar_count, layout.azimuth_count, layout.curvature_count,
             bytes * 1e-9, kMaxTableBytes * 1e-9));
@@ -211,7 +211,7 @@ void validate(const VdmLayout& layout) {
     const double cell = 1.0 / double(layout.size);
     if (vdm_bake::max_slab_width(layout, double(layout.max_curvature), cell) < cell) {
         fail(fmt::format(
-            "--max-curvature {} is too strong for --depth-scale {} at --size {}: rays in "
+            "--max-curvature {} is too strong for --depth-scale {} at --table-size {}: rays in "
             "the shell would reach around half the cylinder (radius {:.3g} uv); lower the "
             "curvature or the depth, or raise the size",
             layout.max_curvature, layout.depth_scale, layout.size,

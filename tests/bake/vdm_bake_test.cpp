@@ -304,8 +304,8 @@ TEST(VdmBakeValidate, BadLayoutsNameTheirFlag) {
         void (*edit)(VdmLayout&);
     };
     const Case cases[] = {
-        {"--size", [](VdmLayout& l) { l.size = 4; }},
-        {"--size", [](VdmLayout& l) { l.size = 2048; }},
+        {"--table-size", [](VdmLayout& l) { l.size = 4; }},
+        {"--table-size", [](VdmLayout& l) { l.size = 2048; }},
         {"--polar", [](VdmLayout& l) { l.polar_count = 1; }},
         {"--polar", [](VdmLayout& l) { l.polar_count = 65; }},
         {"--azimuths", [](VdmLayout& l) { l.azimuth_count = 3; }},
@@ -321,7 +321,7 @@ TEST(VdmBakeValidate, BadLayoutsNameTheirFlag) {
         {"--depth-scale", [](VdmLayout& l) { l.depth_scale = 0.0f; }},
         {"--depth-scale", [](VdmLayout& l) { l.depth_scale = 1.5f; }},
         // 1024^2 texels x 32 x 64 x 32 columns x 4 bytes = 275 GB.
-        {"--size 1024",
+        {"--table-size 1024",
          [](VdmLayout& l) {
              l.size = 1024;
              l.polar_count = 32;

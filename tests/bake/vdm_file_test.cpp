@@ -200,7 +200,7 @@ TEST_F(VdmFileDamage, FlippedHeaderByteIsCaught) {
 TEST_F(VdmFileDamage, HeaderValuesOutOfRange) {
     // Checked against the bake's ranges and the matrix before anything is allocated.
     expect_read_error(damaged("size.vdm", 12, 0),
-                      "has an invalid layout in its header: --size must be in");
+                      "has an invalid layout in its header: --table-size must be in");
     expect_read_error(damaged("rank.vdm", 40, 6), "has an invalid header: rank 6");
     expect_read_error(damaged("rank2.vdm", 43, 1), "has an invalid header: rank 16777224");
     expect_read_error(damaged("silrank.vdm", 44, 64), "has an invalid header: silhouette rank 64");

@@ -32,7 +32,7 @@ const std::string kTinyCompare =
     "--layers 8 --size 64x36 --material-size 32";
 const std::string kTinyGallery = "gallery --techniques none,pom --size 32x24 --material-size 32";
 const std::string kSmallTable =
-    "--material-size 64 --size 32 --polar 4 --azimuths 8 --curvatures 4 --rank 8 "
+    "--material-size 64 --table-size 32 --polar 4 --azimuths 8 --curvatures 4 --rank 8 "
     "--silhouette-rank 4";
 
 void expect_one_line_naming(const CliResult& r, const std::string& what) {

@@ -4,6 +4,7 @@
 // accepted and ignored, a technique parameter's flag included. --help and --version still exit
 // 0. `./run parallax` runs in the caller's folder.
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -99,6 +100,41 @@ TEST(UsageErrors, NoTechniqueParameterIsAcceptedForATechniqueThatIgnoresIt) {
     }
     EXPECT_FALSE(std::filesystem::exists(out));
     EXPECT_FALSE(std::filesystem::exists(dir / "g"));
+}
+
+// The flags several commands share mean one thing, read from each command's --help: `--size` is
+// an image's WxH wherever it appears (bake vdm's table size is --table-size), `--backend`
+// defaults to cpu, `--material-size` sizes a built-in material, `--depth-scale` is uv units, and
+// `--light-radius` is degrees (issue 14, one CLI grammar).
+TEST(UsageErrors, SharedFlagsMeanTheSameInEveryCommand) {
+    const std::vector<std::pair<std::string, std::string>> meaning = {
+        {"--size", "WxH"},
+        {"--backend", "=cpu"},
+        {"--material-size", "Texels per side of"},
+        {"--depth-scale", "uv units"},
+        {"--light-radius", "degrees"}};
+    int seen = 0;
+    for (const std::string command : {"render", "gallery", "compare", "bench", "view", "bake vdm",
+                                      "bake cone", "bake distance", "material export"}) {
+        const CliResult r = run_cli(command + " --help");
+        ASSERT_EQ(r.exit_code, 0) << command;
+        std::istringstream lines(r.out);
+        for (std::string line; std::getline(lines, line);) {
+            for (const auto& [flag, words] : meaning) {
+                const std::size_t at = line.find("  " + flag + " ");
+                if (at == std::string::npos && line.find("  " + flag + "=") == std::string::npos) {
+                    continue;
+                }
+                ++seen;
+                EXPECT_NE(line.find(words), std::string::npos)
+                    << command << ": " << flag << " should say '" << words << "':\n"
+                    << line;
+            }
+        }
+    }
+    EXPECT_GE(seen, 15);  // the flags are really found in the help texts
+    const CliResult vdm = run_cli("bake vdm --help");
+    EXPECT_NE(vdm.out.find("--table-size"), std::string::npos);
 }
 
 // One default per shared flag: every command that renders starts on the CPU (bench started on

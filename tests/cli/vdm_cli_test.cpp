@@ -17,7 +17,7 @@ using testing::TempDir;
 
 // Seconds to bake at this layout, so every test here can afford its own table.
 const std::string kSmallTable =
-    "--material-size 64 --size 32 --polar 4 --azimuths 8 --curvatures 4 --rank 8 "
+    "--material-size 64 --table-size 32 --polar 4 --azimuths 8 --curvatures 4 --rank 8 "
     "--silhouette-rank 4";
 
 class VdmCli : public ::testing::Test {
@@ -96,7 +96,7 @@ TEST_F(VdmCli, BadFlagsNameTheFlag) {
         {"render --technique pom --shadows vdm", "--shadows"},
         {"render --technique vdm --shadows rays", "--shadows"},
         {"render --technique vdm --shadows sometimes", "--shadows"},
-        {"bake vdm --size 4", "--size"},
+        {"bake vdm --table-size 4", "--table-size"},
         {"bake vdm --curvatures 7", "--curvatures"},
         {"bake vdm --max-polar 95", "--max-polar"},
         {"bake vdm --rank 6", "--rank"},
