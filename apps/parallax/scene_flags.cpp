@@ -180,17 +180,6 @@ bool any_of(std::span<const Technique> techniques, const std::function<bool(Tech
     return std::any_of(techniques.begin(), techniques.end(), test);
 }
 
-// "steep, pom": the techniques that read parameter `p`.
-std::string readers_of(const TechniqueParameter& p) {
-    std::string names;
-    for (const TechniqueInfo& t : all_techniques()) {
-        if (reads(p, t.id)) {
-            names += (names.empty() ? "" : ", ") + std::string(t.name);
-        }
-    }
-    return names;
-}
-
 // The flags that only some techniques read must reach one of those rendered: otherwise they
 // would be accepted and ignored.
 void check_used(const SceneDescription& s, const SceneOrigin& origin,
@@ -198,7 +187,7 @@ void check_used(const SceneDescription& s, const SceneOrigin& origin,
                 std::span<const Technique> rendered) {
     for (const TechniqueParameter& p : technique_parameters()) {
         if (given(options, p.flag) && !any_of(rendered, [&](Technique t) { return reads(p, t); })) {
-            throw Error(std::string(p.flag) + ": only " + readers_of(p) +
+            throw Error(std::string(p.flag) + ": only " + parameter_readers(p, ", ", ", ") +
                         " read it, and none is rendered (" + names_of(rendered) + ")");
         }
     }

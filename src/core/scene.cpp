@@ -295,9 +295,7 @@ shader::TechniqueParams technique_params(const SceneDescription& s) {
     p.height_lod = 0.0f;
     p.height_lod_policy = height_lod_info(s.height_lod).glsl_constant;
     copy_parameters(s, p);
-    p.technique = int(s.technique);
-    p.layered = technique_info(s.technique).height_search == HeightSearch::layers;
-    p.soft_shadows = has_soft_shadows(technique_info(s.technique));
+    set_technique(p, s.technique);
     p.shape_ts = glm::vec3(0.0f);
     return p;
 }

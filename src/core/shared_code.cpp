@@ -116,9 +116,7 @@ bool technique_in_shadow(sampler2D material, BakedData baked, TraceResult hit, v
 
 TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, TechniqueParams p,
                   const BakedData& baked) {
-    p.technique = int(t);
-    p.layered = technique_info(t).height_search == HeightSearch::layers;
-    p.soft_shadows = has_soft_shadows(technique_info(t));
+    set_technique(p, t);
     return trace_technique(material, baked, uv, view_ts, p);
 }
 

@@ -34,7 +34,8 @@ bool vdm_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 li
 bool height_march_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
                             TechniqueParams p, INOUT(int) fetches);
 
-// shaders/common/soft_shadow.glsl: a disk light's soft shadows, for every technique.
+// shaders/common/soft_shadow.glsl: a disk light's soft shadows, for the techniques whose own
+// method is the light march (TechniqueParams::soft_shadows).
 float disk_share_below(float x);
 float soft_shadow_hidden(sampler2D material, TraceResult hit, vec3 light_ts, float radius,
                          TechniqueParams p, INOUT(int) fetches);

@@ -189,12 +189,17 @@ bool reads(const TechniqueParameter& p, Technique technique) {
            std::find(p.readers.begin(), p.readers.end(), technique) != p.readers.end();
 }
 
-std::string parameter_help(const TechniqueParameter& p) {
+std::string parameter_readers(const TechniqueParameter& p, std::string_view separator,
+                              std::string_view last) {
     std::vector<std::string> names;
     for (const Technique t : p.readers) {
         names.push_back(technique_info(t).name);
     }
-    return names.empty() ? p.help : joined(names, ", ", ", ") + ": " + p.help;
+    return joined(names, separator, last);
+}
+
+std::string parameter_help(const TechniqueParameter& p) {
+    return p.readers.empty() ? p.help : parameter_readers(p, ", ", ", ") + ": " + p.help;
 }
 
 const ParameterAxis& parameter_axis(std::string_view name) {

@@ -80,6 +80,10 @@ void set_parameter_value(const TechniqueParameter& p, SceneDescription& scene, d
 // home of a default.
 double parameter_default(const TechniqueParameter& p);
 bool reads(const TechniqueParameter& p, Technique technique);
+// The techniques that read it (its readers), joined by `separator` and `last`; "" when every
+// technique does.
+std::string parameter_readers(const TechniqueParameter& p, std::string_view separator,
+                              std::string_view last);
 // "steep, pom: layers looking straight down": the help with the readers in front.
 std::string parameter_help(const TechniqueParameter& p);
 

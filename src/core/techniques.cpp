@@ -26,9 +26,12 @@ std::vector<TechniqueInfo> material_only_techniques() {
     return techniques;
 }
 
-bool has_soft_shadows(const TechniqueInfo& technique) {
-    return technique.shadow_method != nullptr &&
-           std::string_view(technique.shadow_method) == "march";
+void set_technique(shader::TechniqueParams& p, Technique t) {
+    const TechniqueInfo& info = technique_info(t);
+    p.technique = int(t);
+    p.layered = info.height_search == HeightSearch::layers;
+    p.soft_shadows =
+        info.shadow_method != nullptr && std::string_view(info.shadow_method) == "march";
 }
 
 const TechniqueInfo& technique_info(Technique t) {

@@ -76,9 +76,11 @@ struct TechniqueInfo {
 };
 
 std::span<const TechniqueInfo> all_techniques();
-// Whether a disk light's shadows are soft for it (common/soft_shadow.glsl, TechniqueParams::
-// soft_shadows): its own method is the light march, whose samples the soft method reads.
-bool has_soft_shadows(const TechniqueInfo& technique);
+// Sets the members of `p` that follow from the technique's registry row: technique, layered
+// (its height search marches in layers: the `step` height LOD) and soft_shadows (its own shadow
+// method is the light march, whose samples a disk light's soft shadows read,
+// common/soft_shadow.glsl).
+void set_technique(shader::TechniqueParams& p, Technique t);
 // The techniques written in the shared GLSL/C++ code: all but `truth`.
 std::vector<TechniqueInfo> shader_techniques();
 // The shared-code techniques that read nothing but the material (no baked data; not `truth`).

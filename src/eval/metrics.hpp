@@ -25,8 +25,8 @@ struct PixelErrors {
 };
 
 // A pixel is covered where mask > 0.5; its shadow is the fraction of the light hidden from it.
-// Colour is compared as the
-// PNG holds it: color_for_display's sRGB encoding, clamped to [0, 1] (not rounded to 8 bits).
+// Colour is compared as the PNG holds it: color_for_display's sRGB encoding, clamped to [0, 1]
+// (not rounded to 8 bits).
 struct FrameMetrics {
     std::int64_t compared_pixels = 0;  // covered by both
     double uv_mean = 0.0;              // texels, over compared pixels; 0 when none compared

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -19,7 +20,7 @@
 namespace parallax {
 namespace {
 
-// Shadow rays per point towards a disk light (hidden_fraction).
+// Shadow rays per point towards a disk light (disk_shadow_directions).
 constexpr int kDiskShadowRays = 64;
 
 // Primary rays from the eye through pixel centres (x + 0.5, y + 0.5), row 0 at the top: the
@@ -121,27 +122,19 @@ bool occluded(RTCScene scene, glm::vec3 origin, glm::vec3 direction, float tfar)
     return ray.tfar < 0.0f;  // Embree sets tfar to -inf on an occlusion
 }
 
-// The fraction of the light that the micro-mesh hides from `point` (on micro-triangle `corner`,
-// seen from `to_eye`): 0 or 1 from one shadow ray for a point light or direction; for a disk
-// (a directional light with an angular radius α) the share of kDiskShadowRays rays towards
-// points spread evenly over it that are occluded. They come in opposite pairs about the disk's
-// centre: pair k at angle α sqrt((k + 0.5) / (K / 2)) from it, turned by k + ½ golden angles about
-// it (Vogel's spiral: equal areas of the disk per pair, the same pattern at every pixel so that a
-// frame has no noise). An edge across the disk then hides its segment's share to within 0.05
-// (0.011 on average over every position and direction of the edge, measured), and an edge
-// through the centre exactly half.
-float hidden_fraction(RTCScene scene, const Light& light, glm::vec3 point,
-                      const glm::vec3 corner[3], glm::vec3 to_eye) {
-    const ShadowRayStart start = shadow_ray_start(point, corner, to_eye);
-    const glm::vec3 centre = direction_to_light(light, start.origin);
-    if (light.kind == Light::Kind::point) {
-        const float tfar = std::max(glm::length(light.vector - start.origin) - start.epsilon, 0.0f);
-        return occluded(scene, start.origin, centre, tfar) ? 1.0f : 0.0f;
+// The directions of a disk light's shadow rays, the same at every point (a directional light's
+// direction does not depend on the point): none for a point light or a direction without a disk.
+// kDiskShadowRays of them towards points spread evenly over the disk (angular radius α), in
+// opposite pairs about its centre: pair k at angle α sqrt((k + 0.5) / (K / 2)) from it, turned by
+// k + ½ golden angles about it (Vogel's spiral: equal areas of the disk per pair, the same
+// pattern at every pixel so that a frame has no noise). An edge across the disk then hides its
+// segment's share of them to within 0.05 (0.011 on average over every position and direction of
+// the edge, measured), and an edge through the centre exactly half.
+std::vector<glm::vec3> disk_shadow_directions(const Light& light) {
+    if (light.kind == Light::Kind::point || light.angular_radius_deg <= 0.0f) {
+        return {};
     }
-    constexpr float kInfinity = std::numeric_limits<float>::infinity();
-    if (light.angular_radius_deg <= 0.0f) {
-        return occluded(scene, start.origin, centre, kInfinity) ? 1.0f : 0.0f;
-    }
+    const glm::vec3 centre = direction_to_light(light, glm::vec3(0.0f));
     const glm::vec3 side =
         glm::normalize(glm::abs(centre.x) < 0.9f ? glm::cross(centre, glm::vec3(1.0f, 0.0f, 0.0f))
                                                  : glm::cross(centre, glm::vec3(0.0f, 1.0f, 0.0f)));
@@ -149,18 +142,40 @@ float hidden_fraction(RTCScene scene, const Light& light, glm::vec3 point,
     const double radius = glm::radians(double(light.angular_radius_deg));
     const double golden_angle = std::numbers::pi * (3.0 - std::sqrt(5.0));
     constexpr int kPairs = kDiskShadowRays / 2;
-    int hidden = 0;
+    std::vector<glm::vec3> directions;
+    directions.reserve(kDiskShadowRays);
     for (int k = 0; k < kPairs; ++k) {
         const double angle = radius * std::sqrt((k + 0.5) / kPairs);
         const double turn = golden_angle * (k + 0.5);  // no pair along the frame's axes
         const glm::dvec3 across =
             std::sin(angle) * (std::cos(turn) * glm::dvec3(side) + std::sin(turn) * glm::dvec3(up));
         for (const double sign : {1.0, -1.0}) {
-            const glm::vec3 direction(std::cos(angle) * glm::dvec3(centre) + sign * across);
-            hidden += occluded(scene, start.origin, direction, kInfinity);
+            directions.emplace_back(std::cos(angle) * glm::dvec3(centre) + sign * across);
         }
     }
-    return float(hidden) / float(kDiskShadowRays);
+    return directions;
+}
+
+// The fraction of the light that the micro-mesh hides from `point` (on micro-triangle `corner`,
+// seen from `to_eye`): 0 or 1 from one shadow ray for a point light or direction; for a disk the
+// share of its shadow rays (`disk`, disk_shadow_directions) that are occluded.
+float hidden_fraction(RTCScene scene, const Light& light, const std::vector<glm::vec3>& disk,
+                      glm::vec3 point, const glm::vec3 corner[3], glm::vec3 to_eye) {
+    const ShadowRayStart start = shadow_ray_start(point, corner, to_eye);
+    const glm::vec3 centre = direction_to_light(light, start.origin);
+    if (light.kind == Light::Kind::point) {
+        const float tfar = std::max(glm::length(light.vector - start.origin) - start.epsilon, 0.0f);
+        return occluded(scene, start.origin, centre, tfar) ? 1.0f : 0.0f;
+    }
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    if (disk.empty()) {
+        return occluded(scene, start.origin, centre, kInfinity) ? 1.0f : 0.0f;
+    }
+    int hidden = 0;
+    for (const glm::vec3& direction : disk) {
+        hidden += occluded(scene, start.origin, direction, kInfinity);
+    }
+    return float(hidden) / float(disk.size());
 }
 
 // The point of the displaced surface that the ray from `eye` along `direction` hits on
@@ -198,8 +213,9 @@ SurfaceHit surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::v
 // (for rays that only add to the colour of a frame without shadows in it).
 CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScene rtc_scene,
                        shader::sampler2D material, const shader::ShadingInputs& shading,
-                       glm::vec3 eye, glm::vec3 direction, std::uint32_t primitive, float u,
-                       float v, float t, float lod, bool trace_shadow) {
+                       const std::vector<glm::vec3>& disk, glm::vec3 eye, glm::vec3 direction,
+                       std::uint32_t primitive, float u, float v, float t, float lod,
+                       bool trace_shadow) {
     const SurfaceHit hit = surface_hit(truth, scene, eye, direction, primitive, u, v, t);
     const Varyings base = truth.mesh.base_varyings(hit.base);
     const glm::vec3 point = hit.point;
@@ -218,9 +234,9 @@ CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCSce
     const glm::vec3 to_eye = eye - point;
     const float eye_distance = glm::length(to_eye);
     const Light& light = scene.description.light;
-    const float hidden =
-        trace_shadow ? hidden_fraction(rtc_scene, light, micro_point, corner, to_eye / eye_distance)
-                     : 0.0f;
+    const float hidden = trace_shadow ? hidden_fraction(rtc_scene, light, disk, micro_point, corner,
+                                                        to_eye / eye_distance)
+                                      : 0.0f;
 
     shader::ShadingInputs s = shading;
     s.view_ts = to_tangent_space(frame, to_eye / eye_distance);
@@ -241,6 +257,7 @@ struct TruthPass {
     shader::sampler2D material;
     shader::ShadingInputs shading;
     PixelRays rays;
+    std::vector<glm::vec3> disk;  // the light's disk_shadow_directions
 };
 
 // The primary ray through `point` (pixels, as PixelRays::direction); false on a miss.
@@ -252,7 +269,7 @@ bool trace_primary(const TruthPass& pass, glm::dvec2 point, RTCRayHit& ray) {
 
 CoveredPixel shade(const TruthPass& pass, const RTCRayHit& ray, float lod, bool trace_shadow) {
     const glm::vec3 direction(ray.ray.dir_x, ray.ray.dir_y, ray.ray.dir_z);
-    return shade_hit(pass.scene, pass.truth, pass.rtc_scene, pass.material, pass.shading,
+    return shade_hit(pass.scene, pass.truth, pass.rtc_scene, pass.material, pass.shading, pass.disk,
                      pass.rays.eye(), direction, ray.hit.primID, ray.hit.u, ray.hit.v, ray.ray.tfar,
                      lod, trace_shadow);
 }
@@ -303,7 +320,8 @@ void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame,
                          t.bvh.scene(),
                          shader::sampler2D{&scene.texture},
                          frame_shading_inputs(scene),
-                         PixelRays(scene)};
+                         PixelRays(scene),
+                         disk_shadow_directions(scene.description.light)};
     const int width = scene.description.width;
     std::atomic<std::int64_t> shading_fetches{0};
 

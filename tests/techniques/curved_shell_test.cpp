@@ -103,8 +103,8 @@ TEST(CurvedShell, FlatBaseMarchesAsTheFlatShell) {
     int compared = 0;
     for (const Field* field : {&posts, &smooth}) {
         for (const Technique t : kSearches) {
-            for (const vec3 v : views()) {
-                for (const vec2 uv : {vec2(0.31f, 0.62f), vec2(0.9f, 0.05f)}) {
+            for (const vec3& v : views()) {
+                for (const vec2& uv : {vec2(0.31f, 0.62f), vec2(0.9f, 0.05f)}) {
                     const TraceResult flat =
                         field->trace(t, uv, v, params(0.05f, 5, 0, vec3(0.0f)));
                     const TraceResult curved =
@@ -140,9 +140,9 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
     int hits = 0, misses = 0, skipped = 0;
     for (const float d0 : {0.0f, 0.5f, 0.9f}) {
         const Field field(height_texture(64, [&](int, int) { return d0; }));
-        for (const vec3 shape : {vec3(1.05f, 0.0f, 1.05f), vec3(4.4f, 0.0f, 4.4f),
-                                 vec3(-2.0f, 0.0f, -2.0f), vec3(2.0f, 0.7f, -2.0f)}) {
-            for (const vec3 view : views()) {
+        for (const vec3& shape : {vec3(1.05f, 0.0f, 1.05f), vec3(4.4f, 0.0f, 4.4f),
+                                  vec3(-2.0f, 0.0f, -2.0f), vec3(2.0f, 0.7f, -2.0f)}) {
+            for (const vec3& view : views()) {
                 const vec3 v = glm::normalize(view);
                 const double wx = -v.x / v.z, wy = -v.y / v.z;
                 const double c =
@@ -202,7 +202,7 @@ TEST(CurvedShell, ConstantHeightMeetsTheClosedForm) {
 TEST(CurvedShell, AFieldAtTheTopIsNeverMissed) {
     const Field top(height_texture(16, [](int, int) { return 1.0f; }));
     for (const Technique t : kSearches) {
-        for (const vec3 v : views()) {
+        for (const vec3& v : views()) {
             const TraceResult r =
                 top.trace(t, vec2(0.5f), v, params(0.05f, 5, 1, vec3(50.0f, 0.0f, 50.0f)));
             EXPECT_TRUE(r.hit) << technique_info(t).name;
@@ -223,17 +223,17 @@ TEST(CurvedShell, AnyBaseAndViewIsBoundedAndFinite) {
     const Field posts(testing::one_texel_posts(64, rng));
     const Field zero(height_texture(16, [](int, int) { return 0.0f; }));
     std::vector<vec3> all_views = views();
-    for (const vec3 v : {vec3(1.0f, 0.0f, 0.0f), vec3(0.0f, 1.0f, -0.3f), vec3(0.0f, 0.0f, -1.0f),
-                         glm::normalize(vec3(1.0f, 1.0f, 1e-4f))}) {
+    for (const vec3& v : {vec3(1.0f, 0.0f, 0.0f), vec3(0.0f, 1.0f, -0.3f), vec3(0.0f, 0.0f, -1.0f),
+                          glm::normalize(vec3(1.0f, 1.0f, 1e-4f))}) {
         all_views.push_back(v);
     }
     int misses = 0, runs = 0;
     for (const Field* field : {&posts, &zero}) {
         for (const Technique t : kSearches) {
-            for (const vec3 shape :
+            for (const vec3& shape :
                  {vec3(1.0f, 0.0f, 1.0f), vec3(-1.0f, 0.0f, -1.0f), vec3(3.0f, 2.0f, -3.0f),
                   vec3(1e6f, 0.0f, 1e6f), vec3(-1e6f, 3e5f, -1e6f), vec3(1e-30f)}) {
-                for (const vec3 v : all_views) {
+                for (const vec3& v : all_views) {
                     for (const float s : {0.0f, 1e-6f, 0.05f, 10.0f}) {
                         const TraceResult r =
                             field->trace(t, vec2(0.3f, 0.7f), v, params(s, 1000, 1, shape));
