@@ -111,6 +111,19 @@ std::function<void(BakeSettings&, bool)> add_distance_flags(CLI::App& distance) 
     };
 }
 
+std::function<void(BakeSettings&, bool)> add_horizon_flags(CLI::App& horizon) {
+    auto azimuths = std::make_shared<int>(HorizonBakeOptions{}.azimuths);
+    horizon
+        .add_option("--azimuths", *azimuths,
+                    "Azimuths around 360°, a multiple of 4 in [4, 32] (one texture layer per 4; "
+                    "render reads the cache's at the default)")
+        ->capture_default_str();
+    return [azimuths](BakeSettings& settings, bool /*to_cache*/) {
+        check_horizon_azimuths(*azimuths, "--azimuths");
+        settings.horizon_bake.azimuths = *azimuths;
+    };
+}
+
 // A kind whose bake has no settings of its own.
 std::function<void(BakeSettings&, bool)> add_no_flags(CLI::App& /*sub*/) {
     return [](BakeSettings& /*settings*/, bool /*to_cache*/) {};
@@ -142,6 +155,11 @@ const BakeKindCommand kCommands[] = {
      "comes out of the bilinear field, tiling, never wider than exact, by the cone map's "
      "branch-and-bound; one map serves every depth scale",
      false, add_no_flags},
+    {DataKind::horizon,
+     "Bake the horizon map that --shadows horizon reads with any technique (Max 1988; Sloan & "
+     "Cohen 2000): per texel the bilinear height field's horizon elevation in K azimuths, exact "
+     "along each (a quadratic per cell), tiling, 8 bits each; one map serves every depth scale",
+     false, add_horizon_flags},
 };
 
 }  // namespace

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 
 struct CompareFlags {
     bool quick = false;
-    std::string techniques, materials, meshes, elevations, height_lods, size;
+    std::string techniques, materials, meshes, elevations, height_lods, shadow_methods, size;
     std::map<std::string, std::string> axis_values;  // --layers, --iterations: by axis name
     int material_size = 0;
     float depth_scale = 0.0f;
@@ -109,6 +109,20 @@ std::vector<HeightLod> parse_height_lods(const std::string& text) {
     return policies;  // validate() reports an empty or repeated list
 }
 
+std::vector<ShadowMethod> parse_shadow_methods(const std::string& text) {
+    std::vector<ShadowMethod> methods;
+    for (const std::string& name : split_list(text, "--shadow-methods")) {
+        if (name == "own") {
+            methods.push_back(ShadowMethod::own);
+        } else if (name == "horizon") {
+            methods.push_back(ShadowMethod::horizon);
+        } else {
+            throw Error("--shadow-methods: expected own or horizon, got '" + name + "'");
+        }
+    }
+    return methods;  // validate() reports a repeated one; an empty list measures no shadows
+}
+
 // The preset (--quick or the full sweep) with every given flag applied on top.
 SweepSpec describe(const CompareFlags& f) {
     SweepSpec s = f.quick ? quick_sweep() : full_sweep();
@@ -134,6 +148,8 @@ SweepSpec describe(const CompareFlags& f) {
     }
     if (f.has("--height-lods"))
         s.height_lods = parse_height_lods(f.height_lods);
+    if (f.has("--shadow-methods"))
+        s.shadow_methods = parse_shadow_methods(f.shadow_methods);
     if (f.has("--size"))
         std::tie(s.width, s.height) = parse_size(f.size);
     if (f.has("--material-size"))
@@ -247,6 +263,18 @@ Action add_compare_command(CLI::App& app) {
                                     }
                                     return joined(names);
                                 })));
+    add(compare->add_option(
+        "--shadow-methods", flags->shadow_methods,
+        "Shadow methods measured against truth's shadow rays: own (each technique's own, "
+        "\"pom shadows\"), horizon (the horizon map's with every technique, \"pom shadows "
+        "horizon\")" +
+            defaults([](const SweepSpec& s) {
+                std::vector<std::string> names;
+                for (const ShadowMethod m : s.shadow_methods) {
+                    names.push_back(shadow_method_name(m));
+                }
+                return joined(names);
+            })));
     add(compare->add_option("--size", flags->size, "Image size WxH" + defaults([](auto s) {
                                                        return fmt::format("{}x{}", s.width,
                                                                           s.height);

@@ -18,7 +18,7 @@ std::string table_flag(const DataKindInfo& kind) {
     return std::string("--") + kind.name + "-table";
 }
 
-// "vdm": the techniques that read data kind `k`.
+// "vdm": the techniques that read data kind `k`; "--shadows horizon" for the horizon map.
 std::string readers_of(DataKind k) {
     std::string names;
     for (const TechniqueInfo& t : all_techniques()) {
@@ -26,7 +26,7 @@ std::string readers_of(DataKind k) {
             names += (names.empty() ? "" : ", ") + std::string(t.name);
         }
     }
-    return names;
+    return k == DataKind::horizon ? "--shadows horizon" : names;
 }
 
 // The --shadows methods: every registry row's own ("march", "vdm", "rays"), each once, in
@@ -147,9 +147,10 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
         methods += (methods.empty() ? "" : "; ") + method + " (" + owners_of(method) + ")";
     }
     add(app.add_option("--shadows", shadows,
-                       "Self-shadowing in the colour by the technique's own method: " + methods +
-                           "; without a value, the technique's own. An error for a technique "
-                           "without one")
+                       "Self-shadowing in the colour: the technique's own method (" + methods +
+                           "; without a value or `own`, the technique's own: an error for a "
+                           "technique without one), or horizon (the horizon map, with any "
+                           "technique: one or two fetches, soft under --light-radius)")
             ->expected(0, 1));
     for (const DataKindInfo& kind : all_data_kinds()) {
         add(app.add_option(table_flag(kind), table_files[std::size_t(kind.id)],
@@ -200,19 +201,33 @@ void check_used(const SceneDescription& s, const SceneOrigin& origin,
         }
     }
     for (const DataKindInfo& kind : all_data_kinds()) {
-        if (given(options, table_flag(kind)) &&
-            !any_of(rendered, [&](Technique t) { return technique_info(t).reads(kind.id); })) {
+        const auto reads_kind = [&](Technique t) {
+            SceneDescription d = s;
+            d.technique = t;
+            return (scene_data_kinds(d) & data_kind_bit(kind.id)) != 0;
+        };
+        if (given(options, table_flag(kind)) && !any_of(rendered, reads_kind)) {
             throw Error(table_flag(kind) + ": only " + readers_of(kind.id) +
-                        " reads this table, and it is not rendered (" + names_of(rendered) + ")");
+                        " reads this table, and " +
+                        (kind.id == DataKind::horizon ? "it is not given" : "it is not rendered") +
+                        " (" + names_of(rendered) + ")");
         }
     }
-    if (!shadow_method.empty() && shadow_method != "own") {
+    if (shadow_method == "horizon") {
+        if (!any_of(rendered, [](Technique t) { return technique_info(t).shared_shader; })) {
+            throw Error(
+                "--shadows horizon: the horizon map shadows the techniques in shared "
+                "code, not " +
+                names_of(rendered) + " (truth's shadows are its shadow rays: --shadows)");
+        }
+    } else if (!shadow_method.empty() && shadow_method != "own") {
         const std::vector<std::string> methods = shadow_methods();
         if (std::find(methods.begin(), methods.end(), shadow_method) == methods.end()) {
             std::string expected;
             for (const std::string& m : methods) {
-                expected += (expected.empty() ? "" : " or ") + m;
+                expected += m + " or ";
             }
+            expected += "horizon";
             throw Error("--shadows: expected " + expected + " (or no value), got '" +
                         shadow_method + "'");
         }
@@ -225,7 +240,7 @@ void check_used(const SceneDescription& s, const SceneOrigin& origin,
                         owners_of(shadow_method) + ", not of " + names_of(rendered));
         }
     }
-    if (s.shadows &&
+    if (s.shadows && s.shadow_method == ShadowMethod::own &&
         !any_of(rendered, [](Technique t) { return technique_info(t).shadow_method != nullptr; })) {
         std::string owners;
         for (const TechniqueInfo& t : all_techniques()) {
@@ -235,7 +250,7 @@ void check_used(const SceneDescription& s, const SceneOrigin& origin,
         }
         throw Error(origin.name("--shadows", "shadows") +
                     ": expected a technique that shadows itself (" + owners + "), got " +
-                    names_of(rendered));
+                    names_of(rendered) + " (--shadows horizon shadows any technique)");
     }
 }
 
@@ -336,8 +351,10 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
     }
     if (has("--height-lod", {"height_lod"}))
         s.height_lod = height_lod_from_name(height_lod, "--height-lod");
-    if (has("--shadows", {"shadows"}))
+    if (has("--shadows", {"shadows", "shadow_method"})) {
         s.shadows = true;
+        s.shadow_method = shadows == "horizon" ? ShadowMethod::horizon : ShadowMethod::own;
+    }
 
     const Technique own[] = {s.technique};
     const std::span<const Technique> techniques = rendered.empty() ? own : rendered;

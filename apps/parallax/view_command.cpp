@@ -47,7 +47,7 @@ void check_shader_technique(Technique technique) {
         throw Error(std::string("--technique: the viewer draws shader techniques on the GPU; '") +
                     info.name + "' is ray traced on the CPU (use parallax render)");
     }
-    if (!bakes_interactively(info)) {
+    if (!bakes_interactively(info.baked_data)) {
         throw Error(std::string("--technique: the viewer does not draw '") + info.name +
                     "' yet (its table takes too long to bake interactively; use parallax render "
                     "--technique " +

@@ -141,7 +141,7 @@ void fetch_legend(unsigned texture, int heat_max) {
 std::vector<Technique> viewer_techniques() {
     std::vector<Technique> out;
     for (const TechniqueInfo& t : shader_techniques()) {
-        if (bakes_interactively(t)) {
+        if (bakes_interactively(t.baked_data)) {
             out.push_back(t.id);
         }
     }

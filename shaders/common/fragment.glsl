@@ -28,7 +28,7 @@ vec3 surface_to_tangent(SurfacePoint f, vec3 world_direction) {
 }
 
 // frame_params and frame_shading hold the frame's constants (their per-pixel members are set
-// here); shadows: run the technique's shadow method.
+// here); shadows: run the shadow method (the technique's own, or the horizon map's).
 FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint f,
                               TechniqueParams frame_params, ShadingInputs frame_shading,
                               LightParams light, bool shadows) {
@@ -63,10 +63,13 @@ FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint 
     s.light_ts = surface_to_tangent(f, light_direction(light, seen));
     s.light_radiance = light_radiance(light, seen);
     if (shadows) {
-        // A disk light's soft shadows for the techniques whose own method is the light march
-        // (the same samples); a point light or direction, and the other techniques, their own
-        // hard test of the light's centre.
-        if (light.angular_radius > 0.0f && p.soft_shadows) {
+        // The horizon map, hard or soft, for any technique; else a disk light's soft shadows for
+        // the techniques whose own method is the light march (the same samples); a point light
+        // or direction, and the other techniques, their own hard test of the light's centre.
+        if (p.horizon_shadows) {
+            r.shadow = horizon_shadow_hidden(baked.horizon, hit, s.light_ts, light.angular_radius,
+                                             p, r.fetches);
+        } else if (light.angular_radius > 0.0f && p.soft_shadows) {
             r.shadow = soft_shadow_hidden(material, hit, s.light_ts, light.angular_radius, p,
                                           r.fetches);
         } else {

@@ -33,6 +33,8 @@ struct TechniqueParams {
     bool soft_shadows;  // under a disk light (LightParams.angular_radius > 0) the shadows are
                         // common/soft_shadow.glsl's: the techniques whose own method is the
                         // light march (steep, pom, relief, secant); the others keep theirs
+    bool horizon_shadows;  // the shadow method is `horizon` (common/horizon_shadow.glsl, with
+                           // any technique), not the technique's own
     int silhouettes;    // the searches (steep to relaxed-cone, not vdm): 1 marches in a shell
                         // curved with the base (common/curved_shell.glsl), whose ray may miss:
                         // silhouettes

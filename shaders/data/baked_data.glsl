@@ -10,4 +10,5 @@ struct BakedData {
     MaxPyramid maxmip;
     ConeMap cone;
     ConeMap relaxed_cone;  // the same layout, relaxed cones (bake/relaxed_cone_map.hpp)
+    HorizonMap horizon;    // read by the shadow method `horizon`, with any technique
 };

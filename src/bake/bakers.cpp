@@ -6,6 +6,8 @@
 #include "bake/cone_map_source.hpp"
 #include "bake/distance_file.hpp"
 #include "bake/distance_source.hpp"
+#include "bake/horizon_map_file.hpp"
+#include "bake/horizon_map_source.hpp"
 #include "bake/max_pyramid_file.hpp"
 #include "bake/max_pyramid_source.hpp"
 #include "bake/vdm_file.hpp"
@@ -120,6 +122,25 @@ std::filesystem::path cone_map_cache(const Scene& scene, const BakeSettings& /*s
     return cone_map_cache_file(kKind, scene);
 }
 
+std::shared_ptr<const BakedTextures> horizon_map_source(const Scene& scene, const BakeSettings& s) {
+    return horizon_map_for_scene(scene, s.table_files[std::size_t(DataKind::horizon)],
+                                 s.horizon_bake, s.log);
+}
+
+std::string horizon_map_bake_to_file(const Scene& scene, const BakeSettings& s,
+                                     const std::filesystem::path& file) {
+    double seconds = 0.0;
+    const HorizonMap map = bake_scene_horizon_map(scene, s.horizon_bake, s.log, &seconds);
+    write_horizon_map_file(file, map, scene.material.hash, /*overwrite=*/true);
+    return fmt::format("horizon: {}, {} x {} texels x {} azimuths in {:.2f} s, {:.2f} MB",
+                       scene.material.name, map.width, map.height, map.azimuths, seconds,
+                       double(map.codes.size()) / 1e6);
+}
+
+std::filesystem::path horizon_map_cache(const Scene& scene, const BakeSettings& s) {
+    return horizon_map_cache_file(scene, s.horizon_bake);
+}
+
 constexpr BakerInfo kBakers[] = {
     {DataKind::vdm, vdm_source, material_and_depth, vdm_bake_to_file, vdm_cache_file, false},
     {DataKind::distance, distance_source, material_and_depth, distance_bake_to_file, distance_cache,
@@ -130,6 +151,8 @@ constexpr BakerInfo kBakers[] = {
      cone_map_bake_to_file<DataKind::cone>, cone_map_cache<DataKind::cone>, true},
     {DataKind::relaxed_cone, cone_map_source<DataKind::relaxed_cone>, material_only,
      cone_map_bake_to_file<DataKind::relaxed_cone>, cone_map_cache<DataKind::relaxed_cone>, true},
+    {DataKind::horizon, horizon_map_source, material_only, horizon_map_bake_to_file,
+     horizon_map_cache, true},
 };
 static_assert(std::size(kBakers) == kDataKindCount, "one baker per DataKind");
 
@@ -147,9 +170,9 @@ const BakerInfo& baker_info(DataKind kind) {
     return info;
 }
 
-bool bakes_interactively(const TechniqueInfo& technique) {
+bool bakes_interactively(DataKinds kinds) {
     for (const BakerInfo& baker : kBakers) {
-        if (technique.reads(baker.kind) && !baker.interactive) {
+        if ((kinds & data_kind_bit(baker.kind)) != 0 && !baker.interactive) {
             return false;
         }
     }
@@ -157,7 +180,7 @@ bool bakes_interactively(const TechniqueInfo& technique) {
 }
 
 void BakedDataSource::attach(Scene& scene) {
-    attach(scene, technique_info(scene.description.technique).baked_data);
+    attach(scene, scene_data_kinds(scene.description));
 }
 
 void BakedDataSource::attach(Scene& scene, DataKinds kinds) {

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "bake/distance_bake.hpp"
+#include "bake/horizon_map.hpp"
 #include "bake/vdm_bake.hpp"
 #include "bake/vdm_compress.hpp"
 #include "core/scene.hpp"
@@ -25,6 +26,7 @@ struct BakeSettings {
     VdmBakeOptions vdm_bake;  // its layout's depth_scale is replaced by the scene's
     VdmCompressOptions vdm_compress;
     DistanceBakeOptions distance_bake;
+    HorizonBakeOptions horizon_bake;
     std::FILE* log = stderr;  // progress of a bake and cache notes; null: silent
 };
 
@@ -48,8 +50,8 @@ struct BakerInfo {
     bool interactive;
 };
 
-// Every kind the technique reads has an interactive baker (the viewer draws it).
-bool bakes_interactively(const TechniqueInfo& technique);
+// Every kind of `kinds` has an interactive baker (the viewer draws it).
+bool bakes_interactively(DataKinds kinds);
 
 std::span<const BakerInfo> all_bakers();
 const BakerInfo& baker_info(DataKind kind);
@@ -60,8 +62,8 @@ class BakedDataSource {
   public:
     explicit BakedDataSource(BakeSettings settings = {}) : settings_(std::move(settings)) {}
 
-    // Fills every empty slot of `scene.baked` of the kinds given (default: those its technique
-    // reads).
+    // Fills every empty slot of `scene.baked` of the kinds given (default: those the scene reads,
+    // scene_data_kinds).
     void attach(Scene& scene);
     void attach(Scene& scene, DataKinds kinds);
 

@@ -24,6 +24,10 @@ constexpr DataKindInfo kDataKinds[] = {
      "relaxed cone map of the bilinear height field: per cell its largest corner and widest cone "
      "no ray leaves the field in (Policarpo & Oliveira 2007, exact for the bilinear field)",
      ".pxrcone", "relaxed_cone_map", 7},
+    {DataKind::horizon, "horizon", "horizon",
+     "horizon map: the height field's horizon elevation per texel in K azimuths, for "
+     "--shadows horizon with any technique (Max 1988; Sloan & Cohen 2000)",
+     ".pxhorizon", "horizon_map", 8},
 };
 static_assert(std::size(kDataKinds) == kDataKindCount, "one row per DataKind");
 

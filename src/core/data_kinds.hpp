@@ -18,8 +18,10 @@ enum class DataKind {
     maxmip,    // max pyramid of the bilinear height field: src/bake/max_pyramid*.cpp
     cone,  // per bilinear cell, its largest corner and widest empty cone: src/bake/cone_map*.cpp
     relaxed_cone,  // the same with relaxed cones: src/bake/relaxed_cone_map.cpp, cone_map_*.cpp
+    horizon,       // horizon elevation per texel in K azimuths, for --shadows horizon with any
+                   // technique (not a technique's own): src/bake/horizon_map*.cpp
 };
-inline constexpr int kDataKindCount = 5;
+inline constexpr int kDataKindCount = 6;
 
 // The kinds a technique reads, one bit per DataKind.
 using DataKinds = std::uint32_t;

@@ -62,9 +62,10 @@ json frame_sidecar(const Scene& scene, const Frame& frame, const FrameOutputs& o
     json technique_json = {
         {"name", technique.name}, {"paper", technique.paper}, {"data", technique.data}};
     // Which baked tables: enough to find or re-bake them (their cache keys are made of these).
+    const DataKinds kinds = scene_data_kinds(scene.description);
     for (const DataKindInfo& kind : all_data_kinds()) {
         const auto& data = scene.baked[std::size_t(kind.id)];
-        if (technique.reads(kind.id) && data) {
+        if ((kinds & data_kind_bit(kind.id)) != 0 && data) {
             technique_json[kind.sidecar_key] = data->describe();
         }
     }

@@ -15,7 +15,8 @@ shader::ShadingInputs frame_shading_inputs(const Scene& scene) {
 }
 
 bool runs_shared_shadows(const Scene& scene) {
-    return scene.description.shadows && technique_info(scene.description.technique).shadow;
+    return horizon_shadows(scene.description) ||
+           (scene.description.shadows && technique_info(scene.description.technique).shadow);
 }
 
 }  // namespace parallax

@@ -13,8 +13,8 @@ inline constexpr float kBackground[3] = {0.018f, 0.020f, 0.026f};
 // full light visibility. Renderers fill in the per-pixel vectors.
 shader::ShadingInputs frame_shading_inputs(const Scene& scene);
 
-// Whether the shared fragment pipeline runs the technique's shadow method: the scene asks for
-// shadows and the technique has one in shared code.
+// Whether the shared fragment pipeline runs a shadow method: the scene asks for shadows and
+// the technique has one in shared code, or the scene's method is the horizon map's.
 bool runs_shared_shadows(const Scene& scene);
 
 }  // namespace parallax

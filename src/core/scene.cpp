@@ -14,6 +14,23 @@ namespace parallax {
 
 using nlohmann::json;
 
+const char* shadow_method_name(ShadowMethod m) {
+    return m == ShadowMethod::horizon ? "horizon" : "own";
+}
+
+namespace {
+
+ShadowMethod shadow_method_from_name(const std::string& name, const std::string& where) {
+    for (const ShadowMethod m : {ShadowMethod::own, ShadowMethod::horizon}) {
+        if (name == shadow_method_name(m)) {
+            return m;
+        }
+    }
+    throw Error(where + ": expected own or horizon, got '" + name + "'");
+}
+
+}  // namespace
+
 json scene_to_json(const SceneDescription& s) {
     json material = {{"builtin", s.material.builtin},
                      {"builtin_size", s.material.builtin_size},
@@ -39,6 +56,7 @@ json scene_to_json(const SceneDescription& s) {
                   {"technique", technique_info(s.technique).name},
                   {"height_lod", height_lod_info(s.height_lod).name},
                   {"shadows", s.shadows},
+                  {"shadow_method", shadow_method_name(s.shadow_method)},
                   {"size", {s.width, s.height}},
                   {"shading",
                    {{"ambient", s.shading.ambient},
@@ -232,6 +250,11 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
         s.height_lod = height_lod_from_name(name, source + ": key 'height_lod'");
     }
     r.read("shadows", s.shadows);
+    if (r.has("shadow_method")) {
+        std::string name;
+        r.read("shadow_method", name);
+        s.shadow_method = shadow_method_from_name(name, source + ": key 'shadow_method'");
+    }
     r.read_size("size", s.width, s.height);
     if (r.has("shading")) {
         const Reader sh = r.object("shading");
@@ -259,9 +282,20 @@ SceneDescription load_scene_file(const std::filesystem::path& path, const SceneD
                            "scene file '" + path.string() + "'", origin);
 }
 
+bool horizon_shadows(const SceneDescription& scene) {
+    return scene.shadows && scene.shadow_method == ShadowMethod::horizon &&
+           technique_info(scene.technique).shared_shader;
+}
+
+DataKinds scene_data_kinds(const SceneDescription& scene) {
+    return technique_info(scene.technique).baked_data |
+           (horizon_shadows(scene) ? data_kind_bit(DataKind::horizon) : 0);
+}
+
 SceneDescription with_technique(SceneDescription scene, Technique technique) {
     scene.technique = technique;
-    scene.shadows = scene.shadows && technique_info(technique).shadow_method != nullptr;
+    scene.shadows = scene.shadows &&
+                    (horizon_shadows(scene) || technique_info(technique).shadow_method != nullptr);
     return scene;
 }
 
@@ -296,14 +330,15 @@ shader::TechniqueParams technique_params(const SceneDescription& s) {
     p.height_lod_policy = height_lod_info(s.height_lod).glsl_constant;
     copy_parameters(s, p);
     set_technique(p, s.technique);
+    p.horizon_shadows = horizon_shadows(s);
     p.shape_ts = glm::vec3(0.0f);
     return p;
 }
 
 const DataKindInfo* missing_baked_data(const Scene& scene) {
-    const TechniqueInfo& technique = technique_info(scene.description.technique);
+    const DataKinds kinds = scene_data_kinds(scene.description);
     for (const DataKindInfo& kind : all_data_kinds()) {
-        if (technique.reads(kind.id) && !scene.baked[std::size_t(kind.id)]) {
+        if ((kinds & data_kind_bit(kind.id)) != 0 && !scene.baked[std::size_t(kind.id)]) {
             return &kind;
         }
     }
@@ -312,8 +347,12 @@ const DataKindInfo* missing_baked_data(const Scene& scene) {
 
 void require_baked_data(const Scene& scene) {
     if (const DataKindInfo* kind = missing_baked_data(scene)) {
-        throw Error(std::string("technique '") + technique_info(scene.description.technique).name +
-                    "' needs its " + kind->name + " table (parallax bake " + kind->name +
+        const std::string reader =
+            kind->id == DataKind::horizon && horizon_shadows(scene.description)
+                ? std::string("--shadows horizon")
+                : std::string("technique '") + technique_info(scene.description.technique).name +
+                      "'";
+        throw Error(reader + " needs its " + kind->name + " table (parallax bake " + kind->name +
                     "): the scene has none");
     }
 }

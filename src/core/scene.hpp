@@ -39,6 +39,13 @@ struct ShadingSettings {
     float shininess = 48.0f;
 };
 
+// Where the colour's self-shadowing comes from (--shadows METHOD): the technique's own method
+// (its registry row's shadow_method), or the horizon map's (common/horizon_shadow.glsl), which
+// every technique in shared code takes.
+enum class ShadowMethod { own, horizon };
+// "own", "horizon": the scene key's and --shadows' names.
+const char* shadow_method_name(ShadowMethod m);
+
 struct SceneDescription {
     MaterialSource material;
     std::string mesh = "plane";
@@ -55,6 +62,7 @@ struct SceneDescription {
     int silhouettes = 0;       // layered searches: 1 marches in a shell curved with the mesh
     HeightLod height_lod = kDefaultHeightLod;  // level of the techniques' height fetches
     bool shadows = false;  // darken self-shadowed points in the colour (truth: shadow rays)
+    ShadowMethod shadow_method = ShadowMethod::own;  // how, for a technique in shared code
     int width = 1280;
     int height = 720;
     ShadingSettings shading;
@@ -69,8 +77,15 @@ SceneDescription scene_from_json(const nlohmann::json& json, const SceneDescript
 SceneDescription load_scene_file(const std::filesystem::path& path, const SceneDescription& base,
                                  SceneOrigin* origin = nullptr);
 
+// The scene shades the horizon map's shadows: shadows on with the method `horizon`, and a
+// technique in shared code (truth keeps its shadow rays).
+bool horizon_shadows(const SceneDescription& scene);
+// The baked data kinds the scene reads: its technique's, and the horizon map for
+// horizon_shadows.
+DataKinds scene_data_kinds(const SceneDescription& scene);
+
 // `scene` as rendered with `technique` by a command that renders several (gallery, bench):
-// shadows stay on only for a technique that shadows itself.
+// shadows stay on only for a technique that shadows itself, or with the horizon map's method.
 SceneDescription with_technique(SceneDescription scene, Technique technique);
 
 // The built scene: the renderers read only this.
@@ -87,8 +102,8 @@ struct Scene {
 
 Scene build_scene(const SceneDescription& description);
 
-// The first kind of baked data the scene's technique reads and the scene has not got; null
-// when it has them all.
+// The first kind of baked data the scene reads (scene_data_kinds) and has not got; null when it
+// has them all.
 const DataKindInfo* missing_baked_data(const Scene& scene);
 // Throws parallax::Error naming the technique, the data kind and how to make it when
 // missing_baked_data finds one.

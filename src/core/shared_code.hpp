@@ -40,6 +40,12 @@ float disk_share_below(float x);
 float soft_shadow_hidden(sampler2D material, TraceResult hit, vec3 light_ts, float radius,
                          TechniqueParams p, INOUT(int) fetches);
 
+// shaders/common/horizon_shadow.glsl: the horizon map's shadow method, for any technique.
+float horizon_elevation(HorizonMap map, vec2 uv, vec3 toward, float depth_scale,
+                        INOUT(int) fetches);
+float horizon_shadow_hidden(HorizonMap map, TraceResult hit, vec3 light_ts, float radius,
+                            TechniqueParams p, INOUT(int) fetches);
+
 // shaders/techniques/sphere_trace.glsl: the volume's lower bound on the distance to the surface.
 float distance_bound(DistanceVolume volume, vec2 uv, float height, float depth_scale,
                      INOUT(int) fetches);

@@ -48,6 +48,7 @@ struct Texture2DArray {
     Wrap wrap_s = Wrap::repeat;     // along x
     Wrap wrap_t = Wrap::repeat;     // along y
     Filter filter = Filter::linear;
+    TexelStorage storage = TexelStorage::rgba32f;  // on the GPU (rgba32f or rgba16f)
 };
 
 // GL_TEXTURE_3D with one level, no mips: a volume of width x height x depth texels, trilinear

@@ -59,6 +59,14 @@ std::vector<std::string> height_lod_list(const SweepSpec& s) {
     return names;
 }
 
+std::vector<std::string> shadow_method_list(const SweepSpec& s) {
+    std::vector<std::string> names;
+    for (const ShadowMethod m : s.shadow_methods) {
+        names.push_back(shadow_method_name(m));
+    }
+    return names;
+}
+
 double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -132,6 +140,7 @@ SceneDescription view_description(const SweepSpec& spec, const std::string& mate
 void set_variant(SceneDescription& d, const SweepVariant& v) {
     d.technique = v.technique;
     d.shadows = v.shadows;
+    d.shadow_method = v.shadow_method;
     for (const ParameterAxis& axis : parameter_axes()) {
         for (const TechniqueParameter* p : axis_parameters(axis)) {
             set_parameter_value(*p, d, parameter_default(*p));
@@ -353,6 +362,7 @@ void validate(const SweepSpec& s) {
                     height_lod_names() + ")");
     }
     check_unique(height_lod_list(s), "--height-lods");
+    check_unique(shadow_method_list(s), "--shadow-methods");
     if (!(std::isfinite(s.yaw))) {
         throw Error("--yaw: expected a finite number of degrees");
     }
@@ -382,6 +392,7 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
         {"meshes", s.meshes},
         {"elevations", s.elevations},
         {"height_lods", height_lod_list(s)},
+        {"shadow_methods", shadow_method_list(s)},
         {"size", {s.width, s.height}},
         {"yaw", s.yaw},
         {"distance", s.distance},
@@ -451,7 +462,12 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
         for (const std::vector<AxisValue>& values : combinations) {
             with_policies(t, values);
         }
-        if (technique_info(t).shadow != nullptr) {  // its own shadow method, in shared code
+        const auto measures = [&](ShadowMethod m) {
+            return std::find(spec.shadow_methods.begin(), spec.shadow_methods.end(), m) !=
+                   spec.shadow_methods.end();
+        };
+        // Its own shadow method, in shared code.
+        if (measures(ShadowMethod::own) && technique_info(t).shadow != nullptr) {
             variants.push_back({t, {}, shadows_parameter(), true});
             // And with each switch it reads turned on, where the sweep turns it on: pom with
             // silhouettes and shadows together ("pom shadows silhouettes=1").
@@ -463,8 +479,20 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
                 }
             }
         }
+        if (measures(ShadowMethod::horizon)) {
+            variants.push_back({t,
+                                {},
+                                horizon_shadows_parameter(),
+                                true,
+                                kDefaultHeightLod,
+                                ShadowMethod::horizon});
+        }
     }
     return variants;
+}
+
+std::string horizon_shadows_parameter() {
+    return "shadows horizon";
 }
 
 std::string variant_name(const std::string& technique, const std::string& parameter) {
@@ -498,9 +526,11 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
     SweepResult result;
     result.renderer = renderer.describe();
     result.showcase = spec.materials[0] + "/" + spec.meshes[0] + " " + degrees(kShowcaseElevation);
-    DataKinds baked_kinds = 0;  // of every technique swept: attached once per surface
-    for (const Technique t : spec.techniques) {
-        baked_kinds |= technique_info(t).baked_data;
+    DataKinds baked_kinds = 0;  // of every variant: attached once per surface
+    for (const SweepVariant& v : variants) {
+        SceneDescription d;
+        set_variant(d, v);
+        baked_kinds |= scene_data_kinds(d);
     }
     const bool any_shadows = std::any_of(variants.begin(), variants.end(),
                                          [](const SweepVariant& v) { return v.shadows; });

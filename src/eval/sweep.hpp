@@ -34,6 +34,10 @@ struct SweepSpec {
     // Height LOD policies: every variant of a technique with height fetches (HeightSearch other
     // than none) runs once per policy. The presets hold the default policy alone.
     std::vector<HeightLod> height_lods;
+    // The shadow methods measured (compare --shadow-methods): `own` adds each technique's own
+    // method's variants ("pom shadows"), `horizon` one variant per technique with the horizon
+    // map's ("pom shadows horizon"), each against truth's shadow rays.
+    std::vector<ShadowMethod> shadow_methods = {ShadowMethod::own, ShadowMethod::horizon};
     int width = 320;
     int height = 180;
     float yaw = 30.0f;  // camera azimuth, degrees (docs/conventions.md, OrbitCamera)
@@ -76,7 +80,8 @@ struct AxisValue {
 
 // One technique at one value of each axis it reads; `parameter` is "layers=32", "iterations=4"
 // (the values, space-separated, in table order), "shadows" (vdm with its own self-shadowing,
-// measured against truth with shadow rays) or "" for techniques without one; " lod=minor" is
+// measured against truth with shadow rays), "shadows horizon" (with the horizon map's) or ""
+// for techniques without one; " lod=minor" is
 // appended (or "lod=minor" is the parameter) when the sweep's height LOD policies are other
 // than the default alone.
 struct SweepVariant {
@@ -85,6 +90,7 @@ struct SweepVariant {
     std::string parameter;
     bool shadows = false;
     HeightLod height_lod = kDefaultHeightLod;
+    ShadowMethod shadow_method = ShadowMethod::own;
 };
 // Every variant of the sweep in a stable order: techniques as given, parameter values as given.
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec);
@@ -92,6 +98,8 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec);
 std::string variant_name(const std::string& technique, const std::string& parameter);
 // A shadows variant's parameter: "shadows", or "shadows silhouettes=1" with a switch axis on.
 std::string shadows_parameter(const ParameterAxis* switched_on = nullptr);
+// The horizon map's shadows variant's parameter: "shadows horizon".
+std::string horizon_shadows_parameter();
 
 // One technique frame measured against its view's truth frame. File names are in the report's
 // images/ folder.

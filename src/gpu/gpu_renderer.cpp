@@ -227,6 +227,7 @@ void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set
     glUniform1i(at("u_params.technique"), p.technique);
     glUniform1i(at("u_params.layered"), p.layered ? 1 : 0);
     glUniform1i(at("u_params.soft_shadows"), p.soft_shadows ? 1 : 0);
+    glUniform1i(at("u_params.horizon_shadows"), p.horizon_shadows ? 1 : 0);
     glUniform3fv(at("u_params.shape_ts"), 1, &p.shape_ts[0]);
 
     const shader::ShadingInputs s = frame_shading_inputs(scene);

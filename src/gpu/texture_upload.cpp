@@ -64,7 +64,8 @@ GlTexture upload_texture_2d(const Texture2D& t) {
 // One level: the layers are the third dimension of the storage.
 GlTexture upload_texture_2d_array(const Texture2DArray& a) {
     const GlTexture g = new_texture(GL_TEXTURE_2D_ARRAY);
-    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, a.width, a.height, a.layers);
+    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, gl_internal_format(a.storage), a.width, a.height,
+                   a.layers);
     glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, a.width, a.height, a.layers, GL_RGBA, GL_FLOAT,
                     a.texels.data());
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, gl_wrap(a.wrap_s));

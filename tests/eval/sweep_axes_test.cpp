@@ -10,14 +10,23 @@
 namespace parallax {
 namespace {
 
-// docs/compare.md: the quick sweep has 50 variants; a technique that reads two axes gets one
-// variant per combination of their values, a switch axis (silhouettes) names only its "on", and
-// a technique with a shadow method gets its shadows variant once more with each switch on.
-TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
+std::vector<std::string> variant_names(const SweepSpec& spec) {
     std::vector<std::string> names;
-    for (const SweepVariant& v : sweep_variants(quick_sweep())) {
+    for (const SweepVariant& v : sweep_variants(spec)) {
         names.push_back(variant_name(technique_info(v.technique).name, v.parameter));
     }
+    return names;
+}
+
+// docs/compare.md: the quick sweep's own-method variants are the 50 of before the horizon map; a
+// technique that reads two axes gets one variant per combination of their values, a switch axis
+// (silhouettes) names only its "on", and a technique with a shadow method gets its shadows
+// variant once more with each switch on. With the horizon map's method (both presets measure
+// it) every technique gets "<technique> shadows horizon" after its own: 64 variants.
+TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
+    SweepSpec own = quick_sweep();
+    own.shadow_methods = {ShadowMethod::own};
+    const std::vector<std::string> names = variant_names(own);
     const std::vector<std::string> expected = {"none",
                                                "bump",
                                                "parallax",
@@ -69,6 +78,18 @@ TEST(SweepAxes, QuickSweepVariantsAreUnchanged) {
                                                "vdm",
                                                "vdm shadows"};
     EXPECT_EQ(names, expected);
+    std::vector<std::string> with_horizon;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        with_horizon.push_back(expected[i]);
+        const std::string technique = expected[i].substr(0, expected[i].find(' '));
+        const bool last = i + 1 == expected.size() ||
+                          expected[i + 1].substr(0, expected[i + 1].find(' ')) != technique;
+        if (last) {
+            with_horizon.push_back(technique + " shadows horizon");
+        }
+    }
+    EXPECT_EQ(with_horizon.size(), 64u);
+    EXPECT_EQ(variant_names(quick_sweep()), with_horizon);
 }
 
 // With several height LOD policies each joins the axis value in the parameter string (as
@@ -83,9 +104,11 @@ TEST(SweepAxes, HeightLodPoliciesJoinTheAxisValue) {
     for (const SweepVariant& v : sweep_variants(s)) {
         parameters.push_back(v.parameter);
     }
-    // pom's own shadow test is one more variant, at the first policy.
+    // pom's own shadow test is one more variant, at the first policy, and each technique's
+    // horizon map shadows one more (at the default policy).
     EXPECT_EQ(parameters, (std::vector<std::string>{"layers=16 lod=level0", "layers=16 lod=step",
-                                                    "shadows", "lod=level0", "lod=step"}));
+                                                    "shadows", "shadows horizon", "lod=level0",
+                                                    "lod=step", "shadows horizon"}));
 }
 
 TEST(SweepAxes, ErrorsNameTheFlag) {

@@ -86,7 +86,8 @@ TEST_F(CompareGpu, WritesTheReportAndNamesTheBackend) {
     EXPECT_EQ(json["spec"]["backend"], "gpu");
     EXPECT_EQ(json["renderer"].get<std::string>().rfind("gpu (", 0), 0u) << json["renderer"];
     EXPECT_EQ(results("cpu")["renderer"], "cpu");
-    ASSERT_EQ(json["rows"].size(), 6u) << "3 variants (pom's with its shadows) x 2 views";
+    ASSERT_EQ(json["rows"].size(), 10u)
+        << "5 variants (pom's with its shadows, both with the horizon map's) x 2 views";
     for (const auto& row : json["rows"]) {
         EXPECT_EQ(row["backend"], "gpu") << row.dump();
         for (const auto& [role, file] : row["images"].items()) {

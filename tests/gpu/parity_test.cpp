@@ -221,6 +221,47 @@ TEST(GpuParity, SoftShadowsUnderADiskLight) {
     }
 }
 
+// The horizon map's shadows (common/horizon_shadow.glsl) on both sides, with every technique in
+// shared code, hard under a direction and soft under a 5° disk: the shadowed pixels and the
+// shares agree as the techniques' own methods' do above (the map's texels are the same floats
+// on both sides; its bilinear weights are the GPU's).
+TEST(GpuParity, HorizonShadowsWithEveryTechnique) {
+    for (const std::string mesh : {"plane", "sphere"}) {
+        SceneDescription d = parity_view(mesh, "spikes", 30.0f);
+        d.shadows = true;
+        d.shadow_method = ShadowMethod::horizon;
+        d.light.vector = glm::normalize(glm::vec3(-1.0f, 0.4f, 0.3f));
+        Scene scene = build_scene(d);
+        testing::attach_every_small_baked_data(scene);
+        const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        for (const TechniqueInfo& t : shader_techniques()) {
+            for (const float radius : {0.0f, 5.0f}) {
+                scene.description.technique = t.id;
+                scene.description.light.angular_radius_deg = radius;
+                const Frame cpu = render_cpu(scene);
+                const Frame g = gpu().render(scene);
+                const std::string where = mesh + "/" + t.name + " --shadows horizon" +
+                                          (radius > 0.0f ? " --light-radius 5" : "");
+                double difference = 0.0;
+                std::int64_t both = 0, shadowed = 0;
+                for (std::size_t i = 0; i < cpu.mask.size(); ++i) {
+                    if (cpu.mask[i] > 0.5f && g.mask[i] > 0.5f) {
+                        difference += std::abs(cpu.shadow[i] - g.shadow[i]);
+                        ++both;
+                        shadowed += cpu.shadow[i] > 0.5f;
+                    }
+                }
+                const double mean = difference / double(std::max<std::int64_t>(both, 1));
+                std::printf("%-48s shadowed pixels %lld, mean shadow difference %.5f\n",
+                            where.c_str(), static_cast<long long>(shadowed), mean);
+                EXPECT_GT(shadowed, 100) << where;
+                EXPECT_LT(mean, 0.005) << where;
+                expect_parity(parity(cpu, g, texels), where);
+            }
+        }
+    }
+}
+
 // Every height LOD policy picks the same level on both sides (pixel_height_lod, called by the
 // CPU's fragment setup and by render.frag), within the bounds above, for every technique with
 // height fetches: layered (the step divided by the layers, TECHNIQUE_LAYERED on the GPU) and

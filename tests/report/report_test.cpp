@@ -32,14 +32,15 @@ using testing::TempDir;
 
 constexpr const char* kChromium = "/usr/bin/chromium";
 
-// The tiny sweep: 2 techniques x 1 view, rows "none" and "pom layers=8" (the flat shell only),
-// plus 3-frame animations. A map, so a test can replace one flag (CLI11 rejects a repeated option).
+// The tiny sweep: 2 techniques x 1 view, rows "none", "pom layers=8" (the flat shell only) and
+// "pom shadows" (its own method only: not the horizon map's), plus 3-frame animations. A map, so a
+// test can replace one flag (CLI11 rejects a repeated option).
 using Flags = std::map<std::string, std::string>;
 const Flags kTinySweep = {
     {"--techniques", "none,pom"}, {"--materials", "bricks"},   {"--meshes", "plane"},
     {"--elevations", "30"},       {"--layers", "8"},           {"--size", "64x36"},
     {"--material-size", "32"},    {"--animation-frames", "3"}, {"--truth-spp", "2"},
-    {"--silhouettes", "0"}};
+    {"--silhouettes", "0"},       {"--shadow-methods", "own"}};
 
 // "compare --flag 'value' ..." with `changes` applied to the tiny sweep; values are quoted
 // for the shell, so an empty value stays an empty argument.
@@ -184,6 +185,24 @@ TEST_F(CompareReport, JsonHoldsSpecRowsAndExistingFiles) {
         EXPECT_EQ(bytes.substr(8, 4), "WEBP");
         EXPECT_NE(bytes.find("ANIM"), std::string::npos) << a.dump() << " is not animated";
     }
+}
+
+// --shadow-methods horizon: every technique, one without a method of its own too, gets a
+// "shadows horizon" row (measured against truth's shadow rays; the numbers are
+// tests/render/horizon_shadow_render_test.cpp's), and the JSON's spec records the methods.
+TEST(CompareShadowMethods, TheHorizonMapIsARowPerTechnique) {
+    TempDir dir;
+    const CliResult r = run_cli(compare_command(dir / "cmp", {{"--techniques", "bump,pom"},
+                                                              {"--shadow-methods", "horizon"},
+                                                              {"--animation-frames", "0"}}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::vector<std::string> lines = lines_of(read_text(dir / "cmp" / "results.csv"));
+    ASSERT_EQ(lines.size(), 5u) << "a header, bump and pom each with the map's shadows";
+    EXPECT_EQ(lines[1].rfind("bricks,plane,30,bump,,", 0), 0u) << lines[1];
+    EXPECT_EQ(lines[2].rfind("bricks,plane,30,bump,shadows horizon,", 0), 0u) << lines[2];
+    EXPECT_EQ(lines[4].rfind("bricks,plane,30,pom,shadows horizon,", 0), 0u) << lines[4];
+    const nlohmann::json json = nlohmann::json::parse(read_text(dir / "cmp" / "results.json"));
+    EXPECT_EQ(json["spec"]["shadow_methods"], nlohmann::json({"horizon"}));
 }
 
 // --height-lods is a sweep axis: each technique with height fetches runs once per policy,

@@ -8,6 +8,7 @@
 #include "core/techniques.hpp"
 #include "support/small_cone_map.hpp"
 #include "support/small_distance.hpp"
+#include "support/small_horizon_map.hpp"
 #include "support/small_max_pyramid.hpp"
 #include "support/small_vdm.hpp"
 
@@ -32,15 +33,18 @@ inline void attach_small(DataKind kind, Scene& scene) {
         case DataKind::relaxed_cone:
             attach_relaxed_cone_map(scene);
             break;
+        case DataKind::horizon:
+            attach_horizon_map(scene);
+            break;
     }
 }
 
-// Attaches a small bake of each kind scene.description.technique reads (none for a technique
-// that reads the material only).
+// Attaches a small bake of each kind the scene reads (scene_data_kinds: none for a technique
+// that reads the material only, without the horizon map's shadows).
 inline void attach_small_baked_data(Scene& scene) {
-    const TechniqueInfo& technique = technique_info(scene.description.technique);
+    const DataKinds kinds = scene_data_kinds(scene.description);
     for (const DataKindInfo& kind : all_data_kinds()) {
-        if (technique.reads(kind.id)) {
+        if ((kinds & data_kind_bit(kind.id)) != 0) {
             attach_small(kind.id, scene);
         }
     }
