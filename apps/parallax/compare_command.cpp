@@ -112,13 +112,7 @@ std::vector<HeightLod> parse_height_lods(const std::string& text) {
 std::vector<ShadowMethod> parse_shadow_methods(const std::string& text) {
     std::vector<ShadowMethod> methods;
     for (const std::string& name : split_list(text, "--shadow-methods")) {
-        if (name == "own") {
-            methods.push_back(ShadowMethod::own);
-        } else if (name == "horizon") {
-            methods.push_back(ShadowMethod::horizon);
-        } else {
-            throw Error("--shadow-methods: expected own or horizon, got '" + name + "'");
-        }
+        methods.push_back(shadow_method_from_name(name, "--shadow-methods"));
     }
     return methods;  // validate() reports a repeated one; an empty list measures no shadows
 }
@@ -268,13 +262,7 @@ Action add_compare_command(CLI::App& app) {
         "Shadow methods measured against truth's shadow rays: own (each technique's own, "
         "\"pom shadows\"), horizon (the horizon map's with every technique, \"pom shadows "
         "horizon\")" +
-            defaults([](const SweepSpec& s) {
-                std::vector<std::string> names;
-                for (const ShadowMethod m : s.shadow_methods) {
-                    names.push_back(shadow_method_name(m));
-                }
-                return joined(names);
-            })));
+            defaults([](const SweepSpec& s) { return joined(shadow_method_list(s)); })));
     add(compare->add_option("--size", flags->size, "Image size WxH" + defaults([](auto s) {
                                                        return fmt::format("{}x{}", s.width,
                                                                           s.height);

@@ -18,8 +18,6 @@ const char* shadow_method_name(ShadowMethod m) {
     return m == ShadowMethod::horizon ? "horizon" : "own";
 }
 
-namespace {
-
 ShadowMethod shadow_method_from_name(const std::string& name, const std::string& where) {
     for (const ShadowMethod m : {ShadowMethod::own, ShadowMethod::horizon}) {
         if (name == shadow_method_name(m)) {
@@ -28,8 +26,6 @@ ShadowMethod shadow_method_from_name(const std::string& name, const std::string&
     }
     throw Error(where + ": expected own or horizon, got '" + name + "'");
 }
-
-}  // namespace
 
 json scene_to_json(const SceneDescription& s) {
     json material = {{"builtin", s.material.builtin},

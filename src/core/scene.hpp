@@ -45,6 +45,9 @@ struct ShadingSettings {
 enum class ShadowMethod { own, horizon };
 // "own", "horizon": the scene key's and --shadows' names.
 const char* shadow_method_name(ShadowMethod m);
+// The method of that name; throws parallax::Error "<where>: expected own or horizon, got ..."
+// for any other.
+ShadowMethod shadow_method_from_name(const std::string& name, const std::string& where);
 
 struct SceneDescription {
     MaterialSource material;

@@ -59,14 +59,6 @@ std::vector<std::string> height_lod_list(const SweepSpec& s) {
     return names;
 }
 
-std::vector<std::string> shadow_method_list(const SweepSpec& s) {
-    std::vector<std::string> names;
-    for (const ShadowMethod m : s.shadow_methods) {
-        names.push_back(shadow_method_name(m));
-    }
-    return names;
-}
-
 double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -418,6 +410,14 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
     return json;
 }
 
+std::vector<std::string> shadow_method_list(const SweepSpec& s) {
+    std::vector<std::string> names;
+    for (const ShadowMethod m : s.shadow_methods) {
+        names.push_back(shadow_method_name(m));
+    }
+    return names;
+}
+
 std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
     std::vector<SweepVariant> variants;
     // The policy joins the parameter only where the sweep is not the default policy alone, so
@@ -443,6 +443,10 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
             variants.push_back({t, values, parameter + space + lod, false, h});
         }
     };
+    const auto measures = [&](ShadowMethod m) {
+        return std::find(spec.shadow_methods.begin(), spec.shadow_methods.end(), m) !=
+               spec.shadow_methods.end();
+    };
     for (const Technique t : spec.techniques) {
         // Every combination of the values of the axes it reads (relief and secant read two).
         std::vector<std::vector<AxisValue>> combinations = {{}};
@@ -462,10 +466,6 @@ std::vector<SweepVariant> sweep_variants(const SweepSpec& spec) {
         for (const std::vector<AxisValue>& values : combinations) {
             with_policies(t, values);
         }
-        const auto measures = [&](ShadowMethod m) {
-            return std::find(spec.shadow_methods.begin(), spec.shadow_methods.end(), m) !=
-                   spec.shadow_methods.end();
-        };
         // Its own shadow method, in shared code.
         if (measures(ShadowMethod::own) && technique_info(t).shadow != nullptr) {
             variants.push_back({t, {}, shadows_parameter(), true});

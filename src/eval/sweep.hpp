@@ -70,6 +70,8 @@ SweepSpec full_sweep();
 // techniques use, truth or a repeated value in a list, an unknown material or mesh, an
 // elevation outside (0, 90], or a size, depth or count out of range.
 void validate(const SweepSpec& spec);
+// The names of spec.shadow_methods ("own", "horizon"), in order.
+std::vector<std::string> shadow_method_list(const SweepSpec& spec);
 nlohmann::json sweep_to_json(const SweepSpec& spec);
 
 // One value of one sweep axis.

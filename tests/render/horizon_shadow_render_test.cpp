@@ -11,26 +11,13 @@
 
 #include "cpu/cpu_renderer.hpp"
 #include "eval/metrics.hpp"
+#include "support/shadow_view.hpp"
 #include "support/small_horizon_map.hpp"
 #include "support/small_max_pyramid.hpp"
 #include "truth/truth_renderer.hpp"
 
 namespace parallax {
 namespace {
-
-SceneDescription view(const std::string& material, const std::string& mesh) {
-    SceneDescription d;
-    d.material.builtin = material;
-    d.material.builtin_size = 64;
-    d.mesh = mesh;
-    d.width = 240;
-    d.height = 135;
-    d.camera.pitch_deg = 40.0f;
-    d.depth_scale = 0.1f;
-    d.shadows = true;
-    d.light.vector = glm::normalize(glm::vec3(-1.0f, 0.45f, 0.3f));  // 23° above the plane
-    return d;
-}
 
 double mismatch(Scene& scene, Technique t, ShadowMethod method, bool shadows, const Frame& truth) {
     scene.description.technique = t;
@@ -42,7 +29,7 @@ double mismatch(Scene& scene, Technique t, ShadowMethod method, bool shadows, co
 TEST(HorizonShadowRender, TheMapShadowsEveryTechniqueNearItsOwnMethod) {
     for (const std::string material : {"bricks", "spikes", "grates"}) {
         for (const std::string mesh : {"plane", "sphere"}) {
-            Scene scene = build_scene(view(material, mesh));
+            Scene scene = build_scene(testing::shadow_view(material, mesh));
             testing::attach_max_pyramid(scene);
             testing::attach_horizon_map(scene);
             scene.description.technique = Technique::truth;
@@ -81,7 +68,7 @@ TEST(HorizonShadowRender, TheMapShadowsEveryTechniqueNearItsOwnMethod) {
 TEST(HorizonShadowRender, SoftShadowsUnderADiskMatchItsTruthBetterThanHardOnes) {
     for (const std::string material : {"bricks", "spikes", "grates"}) {
         for (const std::string mesh : {"plane", "sphere"}) {
-            SceneDescription d = view(material, mesh);
+            SceneDescription d = testing::shadow_view(material, mesh);
             d.light.angular_radius_deg = 4.0f;
             Scene scene = build_scene(d);
             testing::attach_max_pyramid(scene);

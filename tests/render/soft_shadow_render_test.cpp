@@ -13,6 +13,7 @@
 
 #include "cpu/cpu_renderer.hpp"
 #include "eval/metrics.hpp"
+#include "support/shadow_view.hpp"
 #include "support/small_max_pyramid.hpp"
 #include "truth/truth_renderer.hpp"
 
@@ -23,16 +24,7 @@ TEST(SoftShadowRender, SoftShadowsMatchTheAreaLightTruthBetterThanHardOnes) {
     double soft_sum = 0.0, hard_sum = 0.0;
     for (const std::string material : {"bricks", "spikes"}) {
         for (const std::string mesh : {"plane", "sphere"}) {
-            SceneDescription d;
-            d.material.builtin = material;
-            d.material.builtin_size = 64;
-            d.mesh = mesh;
-            d.width = 240;
-            d.height = 135;
-            d.camera.pitch_deg = 40.0f;
-            d.depth_scale = 0.1f;
-            d.shadows = true;
-            d.light.vector = glm::normalize(glm::vec3(-1.0f, 0.45f, 0.3f));  // 23° above the plane
+            SceneDescription d = testing::shadow_view(material, mesh);
             d.light.angular_radius_deg = 4.0f;
             Scene scene = build_scene(d);
             testing::attach_max_pyramid(scene);
