@@ -40,6 +40,7 @@ struct SceneFlags {
     // The flags that set every parameter of a sweep axis at once (--layers), by axis name.
     std::map<std::string, int> axis_values;
     std::string height_lod = height_lod_info(kDefaultHeightLod).name;
+    int pixel_depth_offset = 1;  // 0 or 1
     std::string shadows;  // --shadows [METHOD]: "" or "own", a technique's own ("vdm"), "horizon"
     // --<kind>-table FILE by DataKind (not part of the description: where baked data comes from;
     // empty: the cache).

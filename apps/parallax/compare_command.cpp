@@ -37,6 +37,7 @@ struct CompareFlags {
     float yaw = 0.0f;
     float distance = 0.0f;
     float light_radius = 0.0f;
+    int pixel_depth_offset = 1;
     int animation_frames = 0;
     std::string out_dir = "compare";
     std::string backend = "cpu";
@@ -156,6 +157,13 @@ SweepSpec describe(const CompareFlags& f) {
         s.distance = f.distance;
     if (f.has("--light-radius"))
         s.light_radius = f.light_radius;
+    if (f.has("--pixel-depth-offset")) {
+        if (f.pixel_depth_offset != 0 && f.pixel_depth_offset != 1) {
+            throw Error("--pixel-depth-offset: expected 0 or 1, got " +
+                        std::to_string(f.pixel_depth_offset));
+        }
+        s.pixel_depth_offset = f.pixel_depth_offset == 1;
+    }
     if (f.has("--animation-frames"))
         s.animation_frames = f.animation_frames;
     s.backend = parse_backend(f.backend);
@@ -289,6 +297,12 @@ Action add_compare_command(CLI::App& app) {
         "and the shadows variants' mismatch counts the penumbrae (steep, pom, relief and secant "
         "shade soft ones, the other techniques test the disk's centre)" +
             defaults([](const SweepSpec& s) { return fmt::format("{:g}", s.light_radius); })));
+    add(compare
+            ->add_option("--pixel-depth-offset", flags->pixel_depth_offset,
+                         "1: every technique frame's visibility by its seen points' depth; 0: "
+                         "by the coarse surface's (part_mismatch shows the difference where "
+                         "the shapes of a mesh like plane+sphere@0:0:0:0.5 meet)")
+            ->capture_default_str());
     add(compare->add_option(
         "--animation-frames", flags->animation_frames,
         "Frames of each orbit animation, 0 = none" +

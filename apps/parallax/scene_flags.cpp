@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "core/mesh_parts.hpp"
 #include "core/parse.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/technique_parameters.hpp"
@@ -112,14 +113,14 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
         add(app.add_option("--technique", technique, "Technique: " + technique_names())
                 ->capture_default_str());
     }
-    add(app.add_option("--mesh", mesh, "Coarse mesh: plane, cube, sphere, cylinder, torus")
+    add(app.add_option("--mesh", mesh, "Coarse mesh: " + mesh_name_grammar())
             ->capture_default_str());
     add(app.add_option("--segments", segments, "Mesh tessellation")->capture_default_str());
     add(app.add_option("--uv-tiling", uv_tiling,
                        "Extra uv repeat on top of the mesh's own, in [0.001, 1000]")
             ->capture_default_str());
     add(app.add_option("--size", size,
-                       "Image size WxH, W and H in [1, 16384]; refused when the frame (88 bytes "
+                       "Image size WxH, W and H in [1, 16384]; refused when the frame (96 bytes "
                        "per pixel) needs more than half the machine's memory")
             ->capture_default_str());
     add(app.add_option("--camera", camera,
@@ -141,6 +142,11 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
                        "Mip level of the techniques' height fetches (shading keeps the footprint's "
                        "level): " +
                            height_lod_names())
+            ->capture_default_str());
+    add(app.add_option("--pixel-depth-offset", pixel_depth_offset,
+                       "1: visibility by the seen point's depth (gl_FragDepth on the GPU), so "
+                       "displaced surfaces meet other shapes of the mesh where they really do; "
+                       "0: by the coarse surface's depth, keeping the GPU's early depth test")
             ->capture_default_str());
     std::string methods;
     for (const std::string& method : shadow_methods()) {
@@ -348,6 +354,13 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         if (has(std::string("--") + name, keys)) {
             set_axis_value(axis, s, value);
         }
+    }
+    if (has("--pixel-depth-offset", {"pixel_depth_offset"})) {
+        if (pixel_depth_offset != 0 && pixel_depth_offset != 1) {
+            throw Error("--pixel-depth-offset: expected 0 or 1, got " +
+                        std::to_string(pixel_depth_offset));
+        }
+        s.pixel_depth_offset = pixel_depth_offset == 1;
     }
     if (has("--height-lod", {"height_lod"}))
         s.height_lod = height_lod_from_name(height_lod, "--height-lod");

@@ -151,6 +151,7 @@ std::vector<Technique> viewer_techniques() {
 ViewSettings initial_view_settings(const SceneDescription& scene) {
     ViewSettings v;
     v.scene = scene;
+    v.initial_mesh = scene.mesh;
     for (const std::string& name : builtin_material_names()) {
         MaterialSource source;
         source.builtin = name;
@@ -194,7 +195,14 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
     height_lod_picker(s.height_lod);
     light_sliders(settings);
 
-    const std::vector<std::string> meshes = mesh_names();
+    // The built-ins, the sunk sphere (shapes that meet: the pixel depth offset's case), and a
+    // --mesh of several shapes given at the start.
+    std::vector<std::string> meshes = mesh_names();
+    for (const std::string& extra : {std::string(kViewerSunkSphere), settings.initial_mesh}) {
+        if (std::find(meshes.begin(), meshes.end(), extra) == meshes.end()) {
+            meshes.push_back(extra);
+        }
+    }
     int mesh = int(std::find(meshes.begin(), meshes.end(), s.mesh) - meshes.begin());
     bool surface_changed = false;
     if (mesh < int(meshes.size()) && picker("mesh", meshes, mesh)) {
@@ -205,6 +213,8 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
         s.material = settings.materials[std::size_t(settings.material)];
         surface_changed = true;
     }
+    // Visibility by the seen point's depth: where shapes meet (docs/renderer.md).
+    ImGui::Checkbox("pixel depth offset", &s.pixel_depth_offset);
     ImGui::Checkbox("fetches per pixel", &settings.show_fetches);
     if (settings.show_fetches) {
         fetch_legend(status.legend_texture, s.max_layers);

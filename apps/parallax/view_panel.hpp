@@ -16,12 +16,16 @@ struct ViewSettings {
     std::vector<MaterialSource> materials;
     std::vector<std::string> material_labels;
     int material = 0;
+    std::string initial_mesh;  // the scene's mesh at the start: the mesh picker offers it too
     // Of the light direction, kept here because at 90 degrees elevation the direction alone
     // forgets the azimuth the slider was at.
     float light_azimuth_deg = 0.0f;
     float light_elevation_deg = 0.0f;
     bool show_fetches = false;  // the debug view: technique fetches per pixel as a heat map
 };
+
+// The mesh picker's shapes that meet, besides the built-ins.
+inline constexpr const char* kViewerSunkSphere = "plane+sphere@0:0:0:0.5";
 
 // The techniques the viewer offers: the shader techniques whose baked data bakes in about a
 // second (not vdm yet: its table takes tens of seconds, docs/techniques/vdm.md, "Limits").

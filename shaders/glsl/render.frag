@@ -11,6 +11,7 @@ uniform TechniqueParams u_params;  // lod, height_lod and shape_ts are set per f
 uniform ShadingInputs u_shading;   // view_ts, light_ts and light_radiance are set per fragment
 uniform LightParams u_light;
 uniform bool u_shadows;            // run the technique's shadow method
+uniform mat4 u_view_projection;    // render.vert's, for the seen point's window depth
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -19,10 +20,11 @@ in float v_bitangent_sign;
 in vec2 v_uv;
 in float v_uv_scale;
 in vec3 v_shape;
+flat in int v_part;
 
 layout(location = 0) out vec4 o_color;  // linear RGB, 1
 layout(location = 1) out vec4 o_aov0;   // u, v, depth, mask
-layout(location = 2) out vec4 o_aov1;   // fetches, shadow, shading fetches, 0
+layout(location = 2) out vec4 o_aov1;   // fetches, shadow, shading fetches, part
 
 void main() {
     SurfacePoint f;
@@ -46,7 +48,14 @@ void main() {
     if (!r.covered) {
         discard;  // outside the silhouette: the depth test keeps whatever lies behind
     }
+#ifdef PIXEL_DEPTH_OFFSET
+    // The depth test sees the seen point, r.depth from the eye along the pixel's ray, not the
+    // coarse surface: window depth in GL's default range [0, 1] (src/cpu/cpu_renderer.cpp
+    // compares the same points by eye distance). Writing it turns off the early depth test.
+    vec4 seen_clip = u_view_projection * vec4(u_eye - f.to_eye * r.depth, 1.0f);
+    gl_FragDepth = 0.5f * seen_clip.z / seen_clip.w + 0.5f;
+#endif
     o_color = vec4(r.color, 1.0f);
     o_aov0 = vec4(r.uv, r.depth, 1.0f);
-    o_aov1 = vec4(float(r.fetches), r.shadow, float(r.shading_fetches), 0.0f);
+    o_aov1 = vec4(float(r.fetches), r.shadow, float(r.shading_fetches), float(v_part));
 }

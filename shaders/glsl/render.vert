@@ -6,6 +6,7 @@ layout(location = 3) in float a_bitangent_sign;
 layout(location = 4) in vec2 a_uv;
 layout(location = 5) in float a_uv_scale;
 layout(location = 6) in vec3 a_shape;  // tangent_shape_operator (src/core/mesh.hpp)
+layout(location = 7) in int a_part;    // Vertex::part: the shape of the mesh
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;  // inverse transpose of the model's linear part
@@ -21,6 +22,7 @@ out float v_bitangent_sign;
 out vec2 v_uv;
 out float v_uv_scale;
 out vec3 v_shape;
+flat out int v_part;
 
 void main() {
     vec4 world = u_model * vec4(a_position, 1.0f);
@@ -32,4 +34,5 @@ void main() {
     v_uv = vec2(u_uv_transform * vec3(a_uv, 1.0f));
     v_uv_scale = a_uv_scale * u_uv_factor;
     v_shape = a_shape / u_uv_tiling;
+    v_part = a_part;
 }

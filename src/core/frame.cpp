@@ -21,8 +21,8 @@ void prepare_frame(Frame& frame, const Scene& scene) {
     frame.color.height = d.height;
     frame.color.channels = 3;
     frame.color.samples.resize(pixels * 3);
-    for (std::vector<float>* plane :
-         {&frame.u, &frame.v, &frame.depth, &frame.mask, &frame.fetches, &frame.shadow}) {
+    for (std::vector<float>* plane : {&frame.u, &frame.v, &frame.depth, &frame.mask, &frame.fetches,
+                                      &frame.shadow, &frame.part}) {
         plane->resize(pixels);
     }
 }
@@ -30,7 +30,7 @@ void prepare_frame(Frame& frame, const Scene& scene) {
 void write_background(Frame& frame, std::size_t i) {
     std::copy(kBackground, kBackground + 3, &frame.color.samples[i * 3]);
     frame.u[i] = frame.v[i] = frame.depth[i] = frame.mask[i] = frame.fetches[i] = 0.0f;
-    frame.shadow[i] = 0.0f;
+    frame.shadow[i] = frame.part[i] = 0.0f;
 }
 
 void write_covered(Frame& frame, std::size_t i, const CoveredPixel& p) {
@@ -43,6 +43,7 @@ void write_covered(Frame& frame, std::size_t i, const CoveredPixel& p) {
     frame.mask[i] = 1.0f;
     frame.fetches[i] = float(p.fetches);
     frame.shadow[i] = p.shadow;
+    frame.part[i] = float(p.part);
 }
 
 void finish_stats(Frame& frame, std::int64_t shading_fetches) {

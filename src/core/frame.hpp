@@ -34,6 +34,8 @@ struct Frame {
     std::vector<float> shadow;   // the fraction of the light the seen point does not see
                                  // (self-shadowing): 0 or 1 for a point light; between them in
                                  // truth's penumbrae of a disk light (Light::angular_radius_deg)
+    std::vector<float> part;     // which shape of the mesh is seen (Vertex::part): where the
+                                 // shapes of a "plane+sphere" mesh meet (pixel depth offset)
     FrameStats stats;
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
@@ -54,6 +56,7 @@ struct CoveredPixel {
     int fetches = 0;        // technique fetches (0 for truth, which finds its hit without them)
     float shadow = 0.0f;    // Frame::shadow: the fraction of the light hidden from it
     int shading_fetches = 0;
+    int part = 0;  // Frame::part
 };
 
 // A covered pixel: its colour and AOVs (mask 1).

@@ -100,7 +100,7 @@ json frame_sidecar(const Scene& scene, const Frame& frame, const FrameOutputs& o
         {"outputs",
          {{"color", outputs.color.filename().string()},
           {"aov", outputs.aov.empty() ? "" : outputs.aov.filename().string()},
-          {"aov_channels", {"u", "v", "depth", "mask", "fetches", "shadow"}}}},
+          {"aov_channels", {"u", "v", "depth", "mask", "fetches", "shadow", "part"}}}},
     };
 }
 
@@ -123,7 +123,8 @@ void save_frame_aovs(const std::filesystem::path& path, const Frame& frame) {
               {"depth", frame.depth},
               {"mask", frame.mask},
               {"fetches", frame.fetches},
-              {"shadow", frame.shadow}});
+              {"shadow", frame.shadow},
+              {"part", frame.part}});
 }
 
 void save_frame_sidecar(const std::filesystem::path& path, const Scene& scene, const Frame& frame,

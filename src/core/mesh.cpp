@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/mesh_parts.hpp"
 #include "core/mesh_shapes.hpp"
 
 namespace parallax {
@@ -29,29 +30,50 @@ std::vector<std::string> mesh_names() {
     return {"plane", "cube", "sphere", "cylinder", "torus"};
 }
 
+namespace {
+
+Mesh make_shape(const std::string& shape, int segments) {
+    if (shape == "plane") {
+        return mesh_detail::make_plane();
+    } else if (shape == "cube") {
+        return mesh_detail::make_cube();
+    } else if (shape == "sphere") {
+        return mesh_detail::make_sphere(segments);
+    } else if (shape == "cylinder") {
+        return mesh_detail::make_cylinder(segments);
+    }
+    return mesh_detail::make_torus(segments);  // parse_mesh_parts knows no other name
+}
+
+// Appends `shape` scaled and moved as `part` says, its vertices marked with `index`. A uniform
+// scale S keeps directions, divides curvatures by S and multiplies lengths per uv unit by S.
+void append_part(Mesh& mesh, const Mesh& shape, const MeshPart& part, int index) {
+    const unsigned base = unsigned(mesh.vertices.size());
+    for (Vertex v : shape.vertices) {
+        v.position = v.position * part.scale + part.offset;
+        v.k1 /= part.scale;
+        v.k2 /= part.scale;
+        v.uv_scale *= part.scale;
+        v.part = index;
+        mesh.vertices.push_back(v);
+    }
+    for (const glm::uvec3& t : shape.triangles) {
+        mesh.triangles.push_back(t + glm::uvec3(base));
+    }
+}
+
+}  // namespace
+
 Mesh make_mesh(std::string_view name, const MeshOptions& options) {
     if (options.segments < kMinSegments || options.segments > kMaxSegments) {
         throw Error("--segments: expected a whole number in [" + std::to_string(kMinSegments) +
                     ", " + std::to_string(kMaxSegments) + "], got " +
                     std::to_string(options.segments));
     }
+    const std::vector<MeshPart> parts = parse_mesh_parts(name);
     Mesh mesh;
-    if (name == "plane") {
-        mesh = mesh_detail::make_plane();
-    } else if (name == "cube") {
-        mesh = mesh_detail::make_cube();
-    } else if (name == "sphere") {
-        mesh = mesh_detail::make_sphere(options.segments);
-    } else if (name == "cylinder") {
-        mesh = mesh_detail::make_cylinder(options.segments);
-    } else if (name == "torus") {
-        mesh = mesh_detail::make_torus(options.segments);
-    } else {
-        std::string names;
-        for (const std::string& n : mesh_names()) {
-            names += (names.empty() ? "" : ", ") + n;
-        }
-        throw Error("unknown mesh '" + std::string(name) + "' (expected one of: " + names + ")");
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        append_part(mesh, make_shape(parts[i].shape, options.segments), parts[i], int(i));
     }
     mesh.name = std::string(name);
     return mesh;

@@ -24,6 +24,7 @@ struct Vertex {
     glm::vec3
         principal_dir1;     // unit tangent direction of k1; k2's is cross(normal, principal_dir1)
     float uv_scale = 0.0f;  // object-space length of one uv unit here: sqrt(|dP/du| * |dP/dv|)
+    int part = 0;  // which placed shape of the mesh's name it belongs to, from 0 (mesh_parts.hpp)
 };
 
 struct Mesh {
@@ -43,10 +44,13 @@ struct MeshOptions {
     int segments = 64;
 };
 
-// Throws Error listing the valid names for an unknown name, and naming --segments when
-// options.segments is outside [kMinSegments, kMaxSegments].
+// A built-in shape ("sphere"), or several placed and joined into one mesh
+// ("plane+sphere@0:0:0:0.5", core/mesh_parts.hpp), each vertex marked with its part. Throws
+// Error listing the valid names for an unknown name (parse_mesh_parts' errors), and naming
+// --segments when options.segments is outside [kMinSegments, kMaxSegments].
 Mesh make_mesh(std::string_view name, const MeshOptions& options = {});
 
+// The built-in shapes.
 std::vector<std::string> mesh_names();
 
 // The shape operator (second fundamental form) at `v` in its tangent frame (T, B = sign N x T),

@@ -53,6 +53,7 @@ json scene_to_json(const SceneDescription& s) {
                   {"height_lod", height_lod_info(s.height_lod).name},
                   {"shadows", s.shadows},
                   {"shadow_method", shadow_method_name(s.shadow_method)},
+                  {"pixel_depth_offset", s.pixel_depth_offset},
                   {"size", {s.width, s.height}},
                   {"shading",
                    {{"ambient", s.shading.ambient},
@@ -246,6 +247,7 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
         s.height_lod = height_lod_from_name(name, source + ": key 'height_lod'");
     }
     r.read("shadows", s.shadows);
+    r.read("pixel_depth_offset", s.pixel_depth_offset);
     if (r.has("shadow_method")) {
         std::string name;
         r.read("shadow_method", name);

@@ -51,7 +51,7 @@ ShadowMethod shadow_method_from_name(const std::string& name, const std::string&
 
 struct SceneDescription {
     MaterialSource material;
-    std::string mesh = "plane";
+    std::string mesh = "plane";  // a shape, or several placed ones (core/mesh_parts.hpp)
     int mesh_segments = 64;
     float uv_tiling = 1.0f;  // uv multiplier on top of the mesh's own tiling
     OrbitCamera camera;
@@ -66,6 +66,10 @@ struct SceneDescription {
     HeightLod height_lod = kDefaultHeightLod;  // level of the techniques' height fetches
     bool shadows = false;  // darken self-shadowed points in the colour (truth: shadow rays)
     ShadowMethod shadow_method = ShadowMethod::own;  // how, for a technique in shared code
+    // Visibility by the seen point's depth, not the coarse surface's (gl_FragDepth on the GPU):
+    // displaced surfaces then meet other surfaces where they really do. Off keeps the GPU's
+    // early depth test (docs/renderer.md, "Pixel depth offset").
+    bool pixel_depth_offset = true;
     int width = 1280;
     int height = 720;
     ShadingSettings shading;

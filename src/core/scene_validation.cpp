@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/mesh_parts.hpp"
 #include "core/parse.hpp"
 #include "core/scene.hpp"
 #include "core/technique_parameters.hpp"
@@ -190,6 +191,11 @@ void check_technique(const SceneDescription& s, const Checker& c) {
 }
 
 void check_mesh_and_shading(const SceneDescription& s, const Checker& c) {
+    try {
+        parse_mesh_parts(s.mesh);
+    } catch (const Error& e) {
+        throw Error(c.name("--mesh", "mesh") + ": " + e.what());
+    }
     c.in_range(s.mesh_segments, kMinSegments, kMaxSegments, "--segments", "mesh_segments",
                "an integer");
     c.in_range(s.uv_tiling, kMinUvTiling, kMaxUvTiling, "--uv-tiling", "uv_tiling", "a uv repeat");

@@ -48,8 +48,9 @@ inline constexpr float kMaxLightAngularRadius = 30.0f;
 
 // Peak memory of one CPU frame per pixel, render and the PNG + EXR + sidecar writes included:
 // measured 84 bytes (peak RSS of `render` at 1024² and 2048², pom and truth, the difference
-// over the added pixels), rounded up.
-inline constexpr std::uint64_t kFrameBytesPerPixel = 88;
+// over the added pixels) before Frame::part, which adds 4 in the frame and 4 in its EXR write;
+// rounded up.
+inline constexpr std::uint64_t kFrameBytesPerPixel = 96;
 
 std::uint64_t frame_memory_bytes(int width, int height);
 // Memory a frame may take: half of the machine's (physical memory, or the cgroup's

@@ -58,6 +58,10 @@ AssembledGlsl assemble_glsl(const std::string& defines = "",
 // techniques are (shared.list puts fragment.glsl last).
 std::string technique_defines(Technique t, const std::string& function = "");
 
+// The define that makes glsl/render.frag write the seen point's depth (gl_FragDepth:
+// SceneDescription::pixel_depth_offset); without it the early depth test stays on.
+inline constexpr const char* kPixelDepthOffsetDefine = "#define PIXEL_DEPTH_OFFSET 1\n";
+
 // assemble_glsl(defines, glue_files).source.
 std::string assemble_shared_glsl(const std::string& defines = "",
                                  const std::vector<std::string>& glue_files = {});

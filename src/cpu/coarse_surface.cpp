@@ -122,6 +122,8 @@ void CoarseSurface::fragment_on(int index, int x, int y, SurfaceFragment& out) c
     out.uv = f.uv;
     out.uv_scale = f.uv_scale;
     out.shape_ts = f.shape;
+    const Mesh& mesh = scene_->mesh;
+    out.part = mesh.vertices[mesh.triangles[std::size_t(t.source_triangle)][0]].part;
     out.triangle = index;
     out.ndc_depth = t.ndc_depth[0] * b.x + t.ndc_depth[1] * b.y + t.ndc_depth[2] * b.z;
     const glm::vec3 to_eye = eye_ - f.world_position;

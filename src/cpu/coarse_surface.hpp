@@ -27,6 +27,7 @@ struct SurfaceFragment {
     glm::vec2 duv_dy;    // and y (GL's fine derivatives): the footprint
     float lod;           // shading's level: footprint_lod (shaders/common/footprint.glsl)
     glm::vec3 shape_ts;  // shape operator in the tangent frame, 1/uv units (mesh.hpp)
+    int part;            // the shape of the mesh it lies on (Vertex::part)
     int triangle;        // the screen triangle it lies on, and its depth there: where to look
     float ndc_depth;     // for the fragment behind it when a technique discards this one
 };

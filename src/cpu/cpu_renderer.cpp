@@ -49,6 +49,7 @@ void render_cpu(const Scene& scene, Frame& frame) {
                          light_params(scene.description.light),
                          runs_shared_shadows(scene)};
     const int width = scene.description.width;
+    const bool depth_offset = scene.description.pixel_depth_offset;
     std::atomic<std::int64_t> shading_fetches{0};
 
     CoarseSurface(scene).for_each_tile([&](const CoarseSurface::Tile& tile) {
@@ -61,28 +62,36 @@ void render_cpu(const Scene& scene, Frame& frame) {
                     write_background(frame, i);
                     continue;
                 }
-                // A discarded fragment shows the one behind it, as the GPU's depth test does;
-                // each step moves to a farther triangle of the tile's bin, so this ends. The
-                // pixel's fetches include what its discarded fragments cost.
+                // The fragments at the pixel, nearest coarse surface first, as the GPU's depth
+                // test sees them: a discarded one shows what lies behind it; with the pixel
+                // depth offset the nearest seen point wins, and since a seen point lies no
+                // nearer than its coarse surface, the walk ends at the first coarse surface
+                // behind the best seen point. Each step moves to a farther triangle of the
+                // tile's bin, so this ends. The pixel's fetches include every shaded fragment's.
                 const auto shade = [&](const SurfaceFragment& fragment) {
                     return shader::shade_fragment(in.material, in.baked, surface_point(fragment),
                                                   in.params, in.shading, in.light, in.shadows);
                 };
                 shader::FragmentResult r = shade(f);
+                int part = f.part;
                 int fetches = r.fetches;
                 SurfaceFragment behind;
-                while (!r.covered && tile.fragment_behind(x, y, f, behind)) {
+                while ((!r.covered || depth_offset) && tile.fragment_behind(x, y, f, behind) &&
+                       !(r.covered && behind.eye_distance >= r.depth)) {
                     f = behind;
-                    r = shade(f);
-                    fetches += r.fetches;
+                    const shader::FragmentResult next = shade(f);
+                    fetches += next.fetches;
+                    if (next.covered && (!r.covered || next.depth < r.depth)) {
+                        r = next;
+                        part = f.part;
+                    }
                 }
                 if (!r.covered) {
                     write_background(frame, i);
                     continue;
                 }
-                write_covered(
-                    frame, i,
-                    {r.color, r.uv, r.depth, fetches, r.shadow, r.shading_fetches});
+                write_covered(frame, i,
+                              {r.color, r.uv, r.depth, fetches, r.shadow, r.shading_fetches, part});
                 tile_shading_fetches += r.shading_fetches;
             }
         }

@@ -51,6 +51,7 @@ struct Sums {
     std::int64_t either = 0;
     std::int64_t exactly_one = 0;
     std::int64_t over_1_texel = 0;
+    std::int64_t other_part = 0;
     double shadow_difference = 0.0;  // the sum of |shadow a - shadow b|
     double uv_sum = 0.0;
     double uv_max = 0.0;
@@ -61,6 +62,7 @@ struct Sums {
         either += s.either;
         exactly_one += s.exactly_one;
         over_1_texel += s.over_1_texel;
+        other_part += s.other_part;
         shadow_difference += s.shadow_difference;
         uv_sum += s.uv_sum;
         uv_max = std::max(uv_max, s.uv_max);
@@ -108,6 +110,8 @@ Sums compare_pixels(const Frame& a, const Frame& b, glm::dvec2 texels, std::size
             s.uv_sum += error;
             s.uv_max = std::max(s.uv_max, double(error));
             s.over_1_texel += error > 1.0f;
+            // Part indices are small whole numbers; rounding absorbs a file round trip.
+            s.other_part += std::lround(a.part[i]) != std::lround(b.part[i]);
             // Fractions of the light hidden: 0 or 1 for a point light, where the difference is
             // whether they differ; a penumbra's partial values count by how much.
             const float shadow_difference =
@@ -143,7 +147,8 @@ Sums compare_pixels(const Frame& a, const Frame& b, glm::dvec2 texels, std::size
 void check_frame(const Frame& frame, const char* role) {
     const std::size_t pixels = std::size_t(std::max(frame.width, 0)) * std::max(frame.height, 0);
     const bool planes_ok = frame.u.size() == pixels && frame.v.size() == pixels &&
-                           frame.mask.size() == pixels && frame.shadow.size() == pixels;
+                           frame.mask.size() == pixels && frame.shadow.size() == pixels &&
+                           frame.part.size() == pixels;
     const bool color_ok = frame.color.width == frame.width && frame.color.height == frame.height &&
                           frame.color.channels == 3 && frame.color.samples.size() == pixels * 3;
     if (frame.width < 0 || frame.height < 0 || !planes_ok || !color_ok) {
@@ -220,6 +225,7 @@ FrameMetrics compare_frames(const Frame& technique, const Frame& truth, glm::ive
         m.uv_max = total.uv_max;
         m.uv_over_1_texel = double(total.over_1_texel) / n;
         m.shadow_mismatch = total.shadow_difference / n;
+        m.part_mismatch = double(total.other_part) / n;
         scratch.compared.clear();
         for (float e : uv_error) {
             if (e >= 0.0f) {

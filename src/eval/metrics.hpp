@@ -1,6 +1,7 @@
 // Per-pixel and per-frame error of a technique's frame against the truth frame of the same view
 // (issue 3): wrap-aware uv error in texels, coverage mismatch, colour error (RMSE, PSNR, SSIM),
-// shadow mismatch, and the technique's cost. docs/metrics.md defines each metric and says why.
+// shadow mismatch, part mismatch (which shape of a several-shape mesh is seen), and the
+// technique's cost. docs/metrics.md defines each metric and says why.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +41,8 @@ struct FrameMetrics {
     double color_ssim = 0.0;           // mean SSIM of Rec. 709 luminance, 11x11 Gaussian window
     double shadow_mismatch = 0.0;      // mean over compared pixels of |shadow a - shadow b|:
                                        // the fraction whose shadow differs, for point lights
+    double part_mismatch = 0.0;        // fraction of compared pixels that see another shape of
+                                       // the mesh (Frame::part): where shapes meet or overlap
     double mean_fetches = 0.0;         // the technique's, per covered pixel
     int max_fetches = 0;               // the technique's, at any covered pixel
     double wall_seconds = 0.0;         // the technique's frame time

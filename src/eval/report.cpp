@@ -57,6 +57,7 @@ nlohmann::json metrics_json(const FrameMetrics& m) {
             {"color_psnr", m.color_psnr},
             {"color_ssim", m.color_ssim},
             {"shadow_mismatch", m.shadow_mismatch},
+            {"part_mismatch", m.part_mismatch},
             {"mean_fetches", m.mean_fetches},
             {"max_fetches", m.max_fetches},
             {"wall_seconds", m.wall_seconds}};
@@ -536,17 +537,18 @@ std::string results_csv(const std::vector<SweepRow>& rows) {
         "material,mesh,elevation,technique,parameter,height_lod,compared_pixels,uv_mean,uv_p95,"
         "uv_p99,"
         "uv_max,uv_over_1_texel,coverage_mismatch,color_rmse,color_psnr,color_ssim,"
-        "shadow_mismatch,mean_fetches,max_fetches,backend,wall_seconds,image,truth_image,"
+        "shadow_mismatch,part_mismatch,mean_fetches,max_fetches,backend,wall_seconds,image,truth_"
+        "image,"
         "heatmap_image,truth_spp\n";
     for (const SweepRow& r : rows) {
         const FrameMetrics& m = r.metrics;
         csv += fmt::format(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             csv_field(r.material), csv_field(r.mesh), r.elevation, csv_field(r.technique),
             csv_field(r.parameter), csv_field(r.height_lod), m.compared_pixels, m.uv_mean, m.uv_p95,
             m.uv_p99, m.uv_max, m.uv_over_1_texel, m.coverage_mismatch, m.color_rmse, m.color_psnr,
-            m.color_ssim, m.shadow_mismatch, m.mean_fetches, m.max_fetches, csv_field(r.backend),
-            m.wall_seconds, csv_field("report/images/" + r.image),
+            m.color_ssim, m.shadow_mismatch, m.part_mismatch, m.mean_fetches, m.max_fetches,
+            csv_field(r.backend), m.wall_seconds, csv_field("report/images/" + r.image),
             csv_field("report/images/" + r.truth_image),
             csv_field("report/images/" + r.heatmap_image), r.truth_spp);
     }

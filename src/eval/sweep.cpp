@@ -13,6 +13,7 @@
 #include "core/frame_io.hpp"
 #include "core/image_io.hpp"
 #include "core/mesh.hpp"
+#include "core/mesh_parts.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/scene.hpp"
 #include "eval/frame_renderer.hpp"
@@ -124,6 +125,7 @@ SceneDescription view_description(const SweepSpec& spec, const std::string& mate
     d.camera.pitch_deg = elevation;
     d.camera.distance = spec.distance;
     d.light.angular_radius_deg = spec.light_radius;
+    d.pixel_depth_offset = spec.pixel_depth_offset;
     return d;
 }
 
@@ -145,7 +147,11 @@ void set_variant(SceneDescription& d, const SweepVariant& v) {
 }
 
 // "bricks_sphere_e15": the prefix of every image of one view.
-std::string view_stem(const std::string& material, const std::string& mesh, float elevation) {
+// A several-shape mesh's name ("plane+sphere@0:0:0:0.5") has characters that a file name or
+// a relative link should not: '+', '@' and ':' become '-' ("plane-sphere-0-0-0-0.5").
+std::string view_stem(const std::string& material, std::string mesh, float elevation) {
+    std::replace_if(
+        mesh.begin(), mesh.end(), [](char c) { return c == '+' || c == '@' || c == ':'; }, '-');
     return fmt::format("{}_{}_e{:g}", material, mesh, elevation);
 }
 
@@ -301,6 +307,7 @@ SweepSpec full_sweep() {
     s.techniques = shared_techniques();
     s.materials = builtin_material_names();
     s.meshes = mesh_names();
+    s.meshes.push_back("plane+sphere@0:0:0:0.5");  // shapes that meet: part_mismatch
     s.elevations = {90, 60, 30, 15, 5};
     for (const ParameterAxis& axis : parameter_axes()) {
         s.axis_values[axis.name] = axis.full_sweep;
@@ -335,7 +342,17 @@ void validate(const SweepSpec& s) {
     }
     check_unique(technique_list, "--techniques");
     check_names(s.materials, builtin_material_names(), "--materials", "built-in material");
-    check_names(s.meshes, mesh_names(), "--meshes", "mesh");
+    if (s.meshes.empty()) {
+        throw Error("--meshes: the sweep needs at least one mesh (" + mesh_name_grammar() + ")");
+    }
+    for (const std::string& mesh : s.meshes) {
+        try {
+            parse_mesh_parts(mesh);
+        } catch (const Error& e) {
+            throw Error(std::string("--meshes: ") + e.what());
+        }
+    }
+    check_unique(s.meshes, "--meshes");
     if (s.elevations.empty()) {
         throw Error("--elevations: the sweep needs at least one elevation in (0, 90] degrees");
     }
@@ -390,6 +407,7 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
         {"distance", s.distance},
         {"depth_scale", s.depth_scale},
         {"light_radius", s.light_radius},
+        {"pixel_depth_offset", s.pixel_depth_offset},
         {"material_size", s.material_size},
         {"animation_frames", s.animation_frames},
         {"animation_size", {s.animation_width, s.animation_height}},

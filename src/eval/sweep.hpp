@@ -46,6 +46,8 @@ struct SweepSpec {
     // The scene's light's angular radius, degrees (Light::angular_radius_deg): 0 a point
     // direction; above, truth's shadows are soft and the shadow mismatch counts the penumbrae.
     float light_radius = 0.0f;
+    // SceneDescription::pixel_depth_offset of every technique frame (truth needs none).
+    bool pixel_depth_offset = true;
     int material_size = 128;   // texels per side of each built-in material
     int animation_frames = 0;  // orbit animation length; 0: none
     int animation_width = 240;

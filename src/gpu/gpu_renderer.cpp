@@ -128,6 +128,9 @@ std::unique_ptr<MeshObjects> upload_mesh(const Mesh& mesh) {
     attribute(3, 1, offsetof(Vertex, bitangent_sign));
     attribute(4, 2, offsetof(Vertex, uv));
     attribute(5, 1, offsetof(Vertex, uv_scale));
+    glEnableVertexAttribArray(7);
+    glVertexAttribIPointer(7, 1, GL_INT, sizeof(Vertex),
+                           reinterpret_cast<const void*>(offsetof(Vertex, part)));
     // The shape operator (vdm's curvature) is derived per vertex here, as the CPU's vertex
     // stage derives it, into a buffer of its own.
     std::vector<glm::vec3> shapes(mesh.vertices.size());
@@ -377,7 +380,7 @@ const std::set<std::string>& GpuRenderer::uniforms_set() const {
     return uniforms_set_;
 }
 
-unsigned GpuRenderer::program_for(Technique technique) {
+unsigned GpuRenderer::program_for(Technique technique, bool depth_offset) {
     const TechniqueInfo& info = technique_info(technique);
     if (!info.shared_shader) {
         throw Error(std::string("technique '") + info.name +
@@ -385,8 +388,9 @@ unsigned GpuRenderer::program_for(Technique technique) {
     }
     const bool replaced = !source_.function.empty();
     const std::string defines =
-        replaced ? source_.defines + technique_defines(technique, source_.function)
-                 : technique_defines(technique);
+        (replaced ? source_.defines + technique_defines(technique, source_.function)
+                  : technique_defines(technique)) +
+        (depth_offset ? kPixelDepthOffsetDefine : "");
     const std::string key = (replaced ? source_.file : "") + "\n" + defines;
     const auto found = programs_.find(key);
     if (found != programs_.end()) {
@@ -408,7 +412,7 @@ unsigned GpuRenderer::program_for(Technique technique) {
 
 double GpuRenderer::draw(const Scene& scene) {
     const SceneDescription& d = scene.description;
-    const GLuint program = program_for(d.technique);
+    const GLuint program = program_for(d.technique, d.pixel_depth_offset);
     GlObjects& o = *objects_;
     // Replace before upload, so the old and the new copy are never on the GPU together.
     if (const std::string key = mesh_key(scene); !o.mesh || o.mesh->key != key) {
@@ -503,6 +507,7 @@ void GpuRenderer::render(const Scene& scene, Frame& frame) {
         frame.mask[i] = aov0[i].w;
         frame.fetches[i] = aov1[i].x;
         frame.shadow[i] = aov1[i].y;
+        frame.part[i] = aov1[i].w;
         shading_fetches += aov1[i].z;
     }
     finish_stats(frame, std::int64_t(shading_fetches));

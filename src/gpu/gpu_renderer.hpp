@@ -86,7 +86,9 @@ class GpuRenderer {
   private:
     struct GlObjects;
 
-    unsigned program_for(Technique technique);
+    // The technique's program; `depth_offset`: the variant that writes gl_FragDepth
+    // (SceneDescription::pixel_depth_offset; the other keeps the early depth test).
+    unsigned program_for(Technique technique, bool depth_offset);
 
     std::unique_ptr<HeadlessGlContext> context_;  // none with UseCurrentContext
     std::string renderer_;

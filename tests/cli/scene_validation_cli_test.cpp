@@ -102,9 +102,9 @@ TEST_F(SceneValidation, LightMaterialAndTilingAreChecked) {
 TEST_F(SceneValidation, SizeBeyondTheMemoryBudgetIsRefused) {
     setenv("PARALLAX_MEMORY_BUDGET_MB", "1024", 1);
     const std::string out = " --out " + (dir / "o.png").string();
-    refuse("render", "--size 16384x16384" + out, {"--size", "16384x16384", "23.6 GB", "1.1 GB"});
+    refuse("render", "--size 16384x16384" + out, {"--size", "16384x16384", "25.8 GB", "1.1 GB"});
     refuse("render", "--scene " + scene(R"({"size":[8192,8192]})") + out,
-           {"'size'", "8192x8192", "5.9 GB"});
+           {"'size'", "8192x8192", "6.4 GB"});
     unsetenv("PARALLAX_MEMORY_BUDGET_MB");
 }
 

@@ -25,7 +25,8 @@ Frame blank(int w, int h) {
     f.height = h;
     f.color = ImageF(w, h, 3, 0.0f);
     const std::size_t n = std::size_t(w) * h;
-    for (std::vector<float>* plane : {&f.u, &f.v, &f.depth, &f.mask, &f.fetches, &f.shadow}) {
+    for (std::vector<float>* plane :
+         {&f.u, &f.v, &f.depth, &f.mask, &f.fetches, &f.shadow, &f.part}) {
         plane->assign(n, 0.0f);
     }
     return f;

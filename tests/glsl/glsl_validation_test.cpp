@@ -158,11 +158,15 @@ TEST(GlslValidation, TheGpuGlueCompilesForEveryTechnique) {
         run_command(std::string(GLSLANG_VALIDATOR) + " -S vert " + (dir / "render.vert").string());
     EXPECT_EQ(v.exit_code, 0) << vertex.name_files_in_log(v.output);
     for (const TechniqueInfo& info : shader_techniques()) {
-        const AssembledGlsl fragment =
-            assemble_glsl(technique_defines(info.id), {"glsl/render.frag"});
-        const ProcessResult r =
-            validate(dir, std::string("glue-") + info.name, fragment.source, false);
-        EXPECT_EQ(r.exit_code, 0) << info.name << ":\n" << fragment.name_files_in_log(r.output);
+        // With and without the pixel depth offset's gl_FragDepth.
+        for (const std::string depth : {"", kPixelDepthOffsetDefine}) {
+            const AssembledGlsl fragment =
+                assemble_glsl(technique_defines(info.id) + depth, {"glsl/render.frag"});
+            const std::string name =
+                std::string("glue-") + info.name + (depth.empty() ? "" : "-pdo");
+            const ProcessResult r = validate(dir, name, fragment.source, false);
+            EXPECT_EQ(r.exit_code, 0) << name << ":\n" << fragment.name_files_in_log(r.output);
+        }
     }
 }
 

@@ -267,6 +267,49 @@ TEST(GpuParity, HorizonShadowsWithEveryTechnique) {
 // height fetches: layered (the step divided by the layers, TECHNIQUE_LAYERED on the GPU) and
 // not. A policy the GPU did not receive (a forgotten uniform reads 0, level0) would show: at
 // this grazing view the policies' frames differ from each other.
+// The pixel depth offset (gl_FragDepth against the CPU's walk over a pixel's fragments) where
+// two shapes meet: a sphere sunk into the plane and two crossing cubes, every technique, and pom
+// with the coarse depth too. Besides the header's bounds the two sides see the same shape (the
+// part AOV) at all but 0.5 % of the pixels: where the two displaced surfaces meet, their seen
+// depths differ by float rounding only at the line itself.
+TEST(GpuParity, PixelDepthOffsetWhereShapesMeet) {
+    for (const std::string mesh : {"plane+sphere@0:0:0:0.5", "cube+cube@0.5:0.5:0.5:0.8"}) {
+        Scene scene = build_scene(parity_view(mesh, "bricks", 30.0f));
+        testing::attach_every_small_baked_data(scene);
+        const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        std::vector<std::pair<Technique, bool>> runs;  // technique, pixel depth offset
+        for (const TechniqueInfo& t : shader_techniques()) {
+            runs.emplace_back(t.id, true);
+        }
+        runs.emplace_back(Technique::pom, false);
+        for (const auto& [technique, depth_offset] : runs) {
+            scene.description.technique = technique;
+            scene.description.pixel_depth_offset = depth_offset;
+            const Frame cpu = render_cpu(scene);
+            const Frame g = gpu().render(scene);
+            std::int64_t both = 0, other_part = 0, second_part = 0;
+            for (std::size_t i = 0; i < cpu.mask.size(); ++i) {
+                if (cpu.mask[i] > 0.5f && g.mask[i] > 0.5f) {
+                    ++both;
+                    other_part += cpu.part[i] != g.part[i];
+                    second_part += cpu.part[i] == 1.0f;
+                }
+            }
+            const std::string where =
+                mesh + "/" + technique_info(technique).name + (depth_offset ? "" : " coarse depth");
+            const Parity p = parity(cpu, g, texels);
+            std::printf(
+                "%-40s coverage mismatch %.4f  uv within 0.05 texel %.4f  PSNR %.1f dB  "
+                "other shape %.4f\n",
+                where.c_str(), p.coverage_mismatch, p.uv_within, p.psnr,
+                double(other_part) / double(both));
+            expect_parity(p, where);
+            EXPECT_LE(double(other_part), 0.005 * double(both)) << where;
+            EXPECT_GT(second_part, 200) << where << ": both shapes must be in view";
+        }
+    }
+}
+
 TEST(GpuParity, EveryHeightLodPolicy) {
     for (const std::string mesh : {"plane", "sphere"}) {
         SceneDescription d = parity_view(mesh, "spikes", 15.0f);

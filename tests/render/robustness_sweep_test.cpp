@@ -20,6 +20,10 @@ bool all_finite(const std::vector<float>& values) {
     return std::all_of(values.begin(), values.end(), [](float x) { return std::isfinite(x); });
 }
 
+// Two shapes whose displaced surfaces meet: the pixel depth offset's scenes.
+constexpr const char* kSunkSphere = "plane+sphere@0:0:0:0.5";
+constexpr const char* kCrossedCubes = "cube+cube@0.5:0.5:0.5:0.8";
+
 TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
     // The most any technique may fetch per pixel: pom/steep take MAX_LAYERS + 1;
     // parallax-slope 1 + 5 per iteration; maxmip's walk reads at most MAX_MAXMIP_STEPS nodes,
@@ -30,7 +34,9 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
     int frames = 0;
     int expected_frames = 0;
     for (const std::string& material : builtin_material_names()) {
-        for (const std::string& mesh : mesh_names()) {
+        std::vector<std::string> meshes = mesh_names();
+        meshes.insert(meshes.end(), {kSunkSphere, kCrossedCubes});
+        for (const std::string& mesh : meshes) {
             SceneDescription d;
             d.material.builtin = material;
             d.material.builtin_size = 64;
@@ -70,10 +76,14 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
                                 : t.id == Technique::relaxed_cone
                                     ? 2 * shader::MAX_CONE_STEPS + shader::MAX_RELAXED_HALVINGS
                                     : bound;
-                            // A pixel's fetches include its discarded fragments': behind a curved
-                            // shell's miss the renderer runs the fragment behind it, and a line
-                            // enters the torus at most twice, the other meshes once.
-                            ASSERT_LE(f.stats.max_fetches, (shell + 1) * fragment_bound) << where;
+                            // A pixel's fetches include every fragment it shaded: behind a
+                            // curved shell's miss, or (pixel depth offset) in front of the
+                            // nearest seen point, the renderer runs the fragment behind. Only
+                            // front faces are shaded, and a line enters the torus at most
+                            // twice, the two-shape meshes twice, the other meshes once.
+                            const int layers =
+                                mesh == "torus" || mesh.find('+') != mesh.npos ? 2 : 1;
+                            ASSERT_LE(f.stats.max_fetches, layers * fragment_bound) << where;
                             ++frames;
                         }
                     }
@@ -81,10 +91,10 @@ TEST(RobustnessSweep, EveryMaterialMeshTechniqueAndGrazingView) {
             }
         }
     }
-    // materials x meshes x (techniques + the curved shell's 8 readers: the searches from steep
-    // to relaxed-cone) x pitches x depths.
+    // materials x (meshes + the two two-shape ones) x (techniques + the curved shell's 8 readers:
+    // the searches from steep to relaxed-cone) x pitches x depths.
     EXPECT_EQ(frames, expected_frames);
-    EXPECT_EQ(expected_frames, int(builtin_material_names().size() * mesh_names().size() *
+    EXPECT_EQ(expected_frames, int(builtin_material_names().size() * (mesh_names().size() + 2) *
                                    (shader_techniques().size() + 8)) *
                                    5 * 3);
 }

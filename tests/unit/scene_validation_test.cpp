@@ -128,7 +128,7 @@ TEST(SceneValidation, MemoryEstimate) {
         ADD_FAILURE() << "16384x16384 fits in 1 GiB?";
     } catch (const Error& e) {
         const std::string m = e.what();
-        EXPECT_EQ(m.rfind("--size: 16384x16384 needs about 23.6 GB", 0), 0u) << m;
+        EXPECT_EQ(m.rfind("--size: 16384x16384 needs about 25.8 GB", 0), 0u) << m;
     }
     EXPECT_GT(frame_memory_budget(), 0u);
 }
