@@ -31,7 +31,10 @@ namespace fs = std::filesystem;
 struct CompareFlags {
     bool quick = false;
     std::string techniques, materials, meshes, elevations, height_lods, shadow_methods, size;
-    std::map<std::string, std::string> axis_values;  // --layers, --iterations: by axis name
+    std::map<std::string, std::string> axis_values;        // --layers, --iterations: by axis name
+    std::vector<std::string> material_files, height_maps;  // --material, --height-map: repeated
+    bool depth_map = false;
+    const CLI::App* app = nullptr;  // for the order of --material and --height-map
     int material_size = 0;
     float depth_scale = 0.0f;
     float yaw = 0.0f;
@@ -118,13 +121,45 @@ std::vector<ShadowMethod> parse_shadow_methods(const std::string& text) {
     return methods;  // validate() reports a repeated one; an empty list measures no shadows
 }
 
+// --material FILE [--height-map FILE], repeated: each height map belongs to the --material
+// just before it.
+std::vector<MaterialSource> material_files(const CompareFlags& f) {
+    std::vector<MaterialSource> files;
+    std::size_t albedo = 0;
+    std::size_t height = 0;
+    for (const CLI::Option* o : f.app->parse_order()) {
+        if (o->get_name() == "--material") {
+            MaterialSource m;
+            m.albedo = f.material_files[albedo++];
+            m.height_is_depth = f.depth_map;
+            files.push_back(m);
+        } else if (o->get_name() == "--height-map") {
+            const std::string& file = f.height_maps[height++];
+            if (files.empty() || !files.back().height.empty()) {
+                throw Error("--height-map '" + file +
+                            "': expected it right after the --material FILE it belongs to, "
+                            "one per material");
+            }
+            files.back().height = file;
+        }
+    }
+    if (f.depth_map && files.empty()) {
+        throw Error("--depth-map applies to the height data of --material FILE, and none is given");
+    }
+    return files;
+}
+
 // The preset (--quick or the full sweep) with every given flag applied on top.
 SweepSpec describe(const CompareFlags& f) {
     SweepSpec s = f.quick ? quick_sweep() : full_sweep();
     if (f.has("--techniques"))
         s.techniques = parse_techniques(f.techniques);
-    if (f.has("--materials"))
+    s.material_files = material_files(f);
+    if (f.has("--materials")) {
         s.materials = split_list(f.materials, "--materials");
+    } else if (!s.material_files.empty()) {
+        s.materials.clear();  // the files alone, unless --materials names built-ins as well
+    }
     if (f.has("--meshes"))
         s.meshes = split_list(f.meshes, "--meshes");
     if (f.has("--elevations")) {
@@ -239,6 +274,16 @@ Action add_compare_command(CLI::App& app) {
     add(compare->add_option(
         "--materials", flags->materials,
         "Built-in materials" + defaults([&](const SweepSpec& s) { return list(s.materials); })));
+    add(compare->add_option("--material", flags->material_files,
+                            "Your own material, repeatable: an image file, RGBA with height in A, "
+                            "or albedo with the --height-map after it; named by the file's stem, "
+                            "measured after --materials (and instead of the preset's built-ins "
+                            "when --materials is not given)"));
+    add(compare->add_option("--height-map", flags->height_maps,
+                            "Height image (grey, 8/16-bit PNG or EXR) of the --material FILE just "
+                            "before it"));
+    add(compare->add_flag("--depth-map", flags->depth_map,
+                          "The --material files' height data stores depth: D = 1 - value"));
     add(compare->add_option("--meshes", flags->meshes, "Meshes" + defaults([&](const SweepSpec& s) {
                                                            return list(s.meshes);
                                                        })));
@@ -316,6 +361,7 @@ Action add_compare_command(CLI::App& app) {
     add_truth_spp_flag(*compare, flags->truth_spp,
                        defaults([](const SweepSpec& s) { return std::to_string(s.truth_spp); }));
     flags->options.push_back(compare->get_option("--truth-spp"));
+    flags->app = compare;
     return [flags] {
         const SweepSpec spec = describe(*flags);
         OutputFolder folder(flags->out_dir, "compare", "--out-dir");

@@ -45,6 +45,15 @@ std::string hex(glm::vec3 c) {
                        int(std::lround(c.g * 255.0f)), int(std::lround(c.b * 255.0f)));
 }
 
+// The sweep's materials by name, comma-separated: the built-ins, then the files' stems.
+std::string material_names(const SweepSpec& spec) {
+    std::string names;
+    for (const SweepMaterial& m : sweep_materials(spec)) {
+        names += (names.empty() ? "" : ", ") + m.name;
+    }
+    return names;
+}
+
 nlohmann::json metrics_json(const FrameMetrics& m) {
     return {{"compared_pixels", m.compared_pixels},
             {"uv_mean", m.uv_mean},
@@ -636,7 +645,7 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
              "the truth micro-meshes.</p>\n",
              result.rows.size(), summary.size(),
              result.rows.size() / std::max<std::size_t>(summary.size(), 1),
-             html_escape(fmt::format("{}", fmt::join(spec.materials, ", "))),
+             html_escape(material_names(spec)),
              html_escape(fmt::format("{}", fmt::join(spec.meshes, ", "))),
              fmt::format("{:g}", fmt::join(spec.elevations, ", ")), spec.width, spec.height,
              spec.yaw, spec.distance, spec.depth_scale, spec.material_size, result.total_seconds,

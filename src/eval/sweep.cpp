@@ -1,6 +1,7 @@
 #include "eval/sweep.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -112,11 +113,10 @@ void check_axis(const SweepSpec& s, const ParameterAxis& axis) {
 }
 
 // The scene of one view; the technique and its parameter are set per variant.
-SceneDescription view_description(const SweepSpec& spec, const std::string& material,
+SceneDescription view_description(const SweepSpec& spec, const SweepMaterial& material,
                                   const std::string& mesh, float elevation) {
     SceneDescription d;
-    d.material.builtin = material;
-    d.material.builtin_size = spec.material_size;
+    d.material = material.source;
     d.mesh = mesh;
     d.depth_scale = spec.depth_scale;
     d.width = spec.width;
@@ -147,12 +147,18 @@ void set_variant(SceneDescription& d, const SweepVariant& v) {
 }
 
 // "bricks_sphere_e15": the prefix of every image of one view.
-// A several-shape mesh's name ("plane+sphere@0:0:0:0.5") has characters that a file name or
-// a relative link should not: '+', '@' and ':' become '-' ("plane-sphere-0-0-0-0.5").
-std::string view_stem(const std::string& material, std::string mesh, float elevation) {
+// A several-shape mesh's name ("plane+sphere@0:0:0:0.5") and a material file's stem may have
+// characters that a file name or a relative link should not: all but letters, digits, '.', '_'
+// and '-' become '-' ("plane-sphere-0-0-0-0.5").
+std::string file_safe(std::string name) {
     std::replace_if(
-        mesh.begin(), mesh.end(), [](char c) { return c == '+' || c == '@' || c == ':'; }, '-');
-    return fmt::format("{}_{}_e{:g}", material, mesh, elevation);
+        name.begin(), name.end(),
+        [](unsigned char c) { return !std::isalnum(c) && c != '.' && c != '_' && c != '-'; }, '-');
+    return name;
+}
+
+std::string view_stem(const std::string& material, const std::string& mesh, float elevation) {
+    return fmt::format("{}_{}_e{:g}", file_safe(material), file_safe(mesh), elevation);
 }
 
 std::string variant_stem(const SweepVariant& v) {
@@ -277,6 +283,20 @@ void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& s
 
 }  // namespace
 
+std::vector<SweepMaterial> sweep_materials(const SweepSpec& spec) {
+    std::vector<SweepMaterial> materials;
+    for (const std::string& name : spec.materials) {
+        SweepMaterial m{name, {}};
+        m.source.builtin = name;
+        m.source.builtin_size = spec.material_size;
+        materials.push_back(m);
+    }
+    for (const MaterialSource& source : spec.material_files) {
+        materials.push_back({std::filesystem::path(source.albedo).stem().string(), source});
+    }
+    return materials;
+}
+
 SweepSpec quick_sweep() {
     SweepSpec s;
     s.techniques = shared_techniques();
@@ -341,7 +361,28 @@ void validate(const SweepSpec& s) {
         technique_list.push_back(technique_info(t).name);
     }
     check_unique(technique_list, "--techniques");
-    check_names(s.materials, builtin_material_names(), "--materials", "built-in material");
+    if (!s.materials.empty() || s.material_files.empty()) {
+        check_names(s.materials, builtin_material_names(), "--materials", "built-in material");
+    }
+    std::vector<std::string> names;
+    for (const SweepMaterial& m : sweep_materials(s)) {
+        if (!m.source.albedo.empty()) {
+            for (const std::string& file : {m.source.albedo, m.source.height}) {
+                if (!file.empty() && !std::filesystem::is_regular_file(file)) {
+                    throw Error(fmt::format("{}: no such file '{}'",
+                                            file == m.source.albedo ? "--material" : "--height-map",
+                                            file));
+                }
+            }
+        }
+        if (std::find(names.begin(), names.end(), m.name) != names.end()) {
+            throw Error(fmt::format(
+                "--material: two materials are named '{}' (a file is named by its stem; rename "
+                "one)",
+                m.name));
+        }
+        names.push_back(m.name);
+    }
     if (s.meshes.empty()) {
         throw Error("--meshes: the sweep needs at least one mesh (" + mesh_name_grammar() + ")");
     }
@@ -387,8 +428,23 @@ void validate(const SweepSpec& s) {
                                 kMaxAnimationFrames, s.animation_frames));
     }
     // Size, depth scale and material size: the scene's own checks, which name the same flags.
-    parallax::validate(view_description(s, s.materials[0], s.meshes[0], s.elevations[0]));
+    for (const SweepMaterial& m : sweep_materials(s)) {
+        parallax::validate(view_description(s, m, s.meshes[0], s.elevations[0]));
+    }
 }
+
+namespace {
+
+nlohmann::json material_files_json(const SweepSpec& s) {
+    nlohmann::json files = nlohmann::json::array();
+    for (const MaterialSource& m : s.material_files) {
+        files.push_back(
+            {{"albedo", m.albedo}, {"height", m.height}, {"height_is_depth", m.height_is_depth}});
+    }
+    return files;
+}
+
+}  // namespace
 
 nlohmann::json sweep_to_json(const SweepSpec& s) {
     std::vector<std::string> techniques;
@@ -398,6 +454,7 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
     nlohmann::json json = {
         {"techniques", techniques},
         {"materials", s.materials},
+        {"material_files", material_files_json(s)},
         {"meshes", s.meshes},
         {"elevations", s.elevations},
         {"height_lods", height_lod_list(s)},
@@ -537,13 +594,14 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
         std::filesystem::create_directories(anim_dir);
     }
     const std::vector<SweepVariant> variants = sweep_variants(spec);
-    const int views = int(spec.materials.size() * spec.meshes.size() * spec.elevations.size());
+    const std::vector<SweepMaterial> materials = sweep_materials(spec);
+    const int views = int(materials.size() * spec.meshes.size() * spec.elevations.size());
     const int animation_steps = spec.animation_frames * int(spec.techniques.size() + 1);
     ProgressLine progress(progress_out, views * int(variants.size() + 1) + animation_steps);
 
     SweepResult result;
     result.renderer = renderer.describe();
-    result.showcase = spec.materials[0] + "/" + spec.meshes[0] + " " + degrees(kShowcaseElevation);
+    result.showcase = materials[0].name + "/" + spec.meshes[0] + " " + degrees(kShowcaseElevation);
     DataKinds baked_kinds = 0;  // of every variant: attached once per surface
     for (const SweepVariant& v : variants) {
         SceneDescription d;
@@ -552,12 +610,13 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
     }
     const bool any_shadows = std::any_of(variants.begin(), variants.end(),
                                          [](const SweepVariant& v) { return v.shadows; });
-    for (const std::string& material : spec.materials) {
+    for (const SweepMaterial& material : materials) {
         for (const std::string& mesh : spec.meshes) {
-            const std::string surface = material + "/" + mesh;
+            const std::string surface = material.name + "/" + mesh;
             Scene scene = build_scene(view_description(spec, material, mesh, spec.elevations[0]));
             if (baked_kinds != 0) {
-                progress.note("baked data of " + material + " (baked once, then from the cache)");
+                progress.note("baked data of " + material.name +
+                              " (baked once, then from the cache)");
                 renderer.attach_baked_data(scene, baked_kinds);
             }
             progress.note("building truth " + surface);
@@ -568,7 +627,7 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
 
             for (const float elevation : spec.elevations) {
                 const std::string view = surface + " " + degrees(elevation);
-                const std::string stem = view_stem(material, mesh, elevation);
+                const std::string stem = view_stem(material.name, mesh, elevation);
                 scene.description = view_description(spec, material, mesh, elevation);
                 progress.step("truth " + view);
                 const TruthRenderOptions truth_render{spec.truth_spp};
@@ -591,7 +650,7 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                     const Frame frame = renderer.render(scene);
                     PixelErrors errors;
                     SweepRow row{
-                        material,
+                        material.name,
                         mesh,
                         elevation,
                         name,

@@ -17,6 +17,7 @@
 #include "bake/vdm_table.hpp"
 #include "core/backend.hpp"
 #include "core/height_lod.hpp"
+#include "core/scene.hpp"
 #include "core/technique_parameters.hpp"
 #include "core/techniques.hpp"
 #include "eval/metrics.hpp"
@@ -26,6 +27,9 @@ namespace parallax {
 struct SweepSpec {
     std::vector<Technique> techniques;   // shared-shader techniques only: truth is the reference
     std::vector<std::string> materials;  // built-in material names
+    // The user's own texture sets (compare --material FILE [--height-map FILE]), measured after
+    // the built-in ones, each named by its albedo file's stem (sweep_materials).
+    std::vector<MaterialSource> material_files;
     std::vector<std::string> meshes;
     std::vector<float> elevations;  // camera pitch above the xz-plane, degrees in (0, 90]
     // By sweep axis (core/technique_parameters.hpp: "layers", "iterations"): the values every
@@ -63,13 +67,23 @@ struct SweepSpec {
     VdmCompressOptions vdm_compress;
 };
 
+// One material of the sweep: its name in the rows, the report and the image files, and where
+// it comes from.
+struct SweepMaterial {
+    std::string name;  // a built-in's name, or the albedo file's stem
+    MaterialSource source;
+};
+// The built-in materials, then the files, in order.
+std::vector<SweepMaterial> sweep_materials(const SweepSpec& spec);
+
 // Small enough for CI and the README's main job (docs/compare.md has its measured time).
 SweepSpec quick_sweep();
 // The sweep: every material and mesh, the full parameter ranges.
 SweepSpec full_sweep();
 
 // Throws parallax::Error naming the `compare` flag at fault: an empty axis that the chosen
-// techniques use, truth or a repeated value in a list, an unknown material or mesh, an
+// techniques use, truth or a repeated value in a list, an unknown material or mesh, no
+// material at all, a material file that is not there, two materials of one name, an
 // elevation outside (0, 90], or a size, depth or count out of range.
 void validate(const SweepSpec& spec);
 // The names of spec.shadow_methods ("own", "horizon"), in order.
