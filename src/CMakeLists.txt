@@ -47,7 +47,9 @@ target_compile_definitions(parallax_core PUBLIC GLM_FORCE_SWIZZLE GLM_FORCE_INTR
                            PARALLAX_VERSION="${PROJECT_VERSION}")
 target_compile_options(parallax_core PUBLIC -march=x86-64-v2)
 target_link_libraries(parallax_core PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE PNG::PNG OpenEXR::OpenEXR fmt::fmt PkgConfig::WEBP)
+                      PRIVATE PNG::PNG OpenEXR::OpenEXR fmt::fmt PkgConfig::WEBP
+                      tinyobjloader::tinyobjloader)
+target_include_directories(parallax_core SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 
 # embree: one Embree device with error handling, for truth and the bakers.
 parallax_module(embree)

@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
     const parallax::cli::Action bench = parallax::cli::add_bench_command(app);
     const parallax::cli::Action bake = parallax::cli::add_bake_command(app);
     const parallax::cli::Action material = parallax::cli::add_material_command(app);
+    const parallax::cli::Action mesh = parallax::cli::add_mesh_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
             bake();
         } else if (app.got_subcommand("material")) {
             material();
+        } else if (app.got_subcommand("mesh")) {
+            mesh();
         } else {
             techniques();
         }

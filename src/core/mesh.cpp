@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/mesh_import.hpp"
 #include "core/mesh_parts.hpp"
 #include "core/mesh_shapes.hpp"
 
@@ -33,7 +34,9 @@ std::vector<std::string> mesh_names() {
 namespace {
 
 Mesh make_shape(const std::string& shape, int segments) {
-    if (shape == "plane") {
+    if (is_mesh_file(shape)) {
+        return import_mesh(shape);
+    } else if (shape == "plane") {
         return mesh_detail::make_plane();
     } else if (shape == "cube") {
         return mesh_detail::make_cube();

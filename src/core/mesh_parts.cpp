@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "core/mesh.hpp"
+#include "core/mesh_import.hpp"
 #include "core/parse.hpp"
 
 namespace parallax {
@@ -30,7 +32,11 @@ MeshPart parse_part(std::string_view text, const std::string& where) {
     const std::size_t at = text.find('@');
     part.shape = std::string(text.substr(0, at));
     const std::vector<std::string> shapes = mesh_names();
-    if (std::find(shapes.begin(), shapes.end(), part.shape) == shapes.end()) {
+    if (is_mesh_file(part.shape)) {
+        if (!std::filesystem::is_regular_file(part.shape)) {
+            throw Error(fmt::format("{}: no such mesh file '{}'", where, part.shape));
+        }
+    } else if (std::find(shapes.begin(), shapes.end(), part.shape) == shapes.end()) {
         throw Error(fmt::format("{}: unknown shape '{}' (expected {})", where, part.shape,
                                 mesh_name_grammar()));
     }
@@ -71,8 +77,8 @@ std::string mesh_name_grammar() {
         shapes += (shapes.empty() ? "" : ", ") + n;
     }
     return "one of: " + shapes +
-           "; or several joined by '+', each optionally placed with @X:Y:Z or @X:Y:Z:SCALE, "
-           "e.g. plane+sphere@0:0:0:0.5";
+           "; or a mesh file (.obj, .gltf, .glb); or several joined by '+', each optionally "
+           "placed with @X:Y:Z or @X:Y:Z:SCALE, e.g. plane+sphere@0:0:0:0.5";
 }
 
 std::vector<MeshPart> parse_mesh_parts(std::string_view name) {

@@ -1,9 +1,9 @@
-// compare on the user's own texture sets (issue 14, item 2): `--material FILE [--height-map
-// FILE]`, repeated, beside the built-ins of --materials. The files are the built-in cobbles as
-// `material export` writes them, so their rows must reproduce the built-in's: the EXR (linear
-// albedo + height, read back exactly) to the last bit, the 8-bit sRGB albedo with its 16-bit
-// height map to 0.01 texel of uv error and 0.5 dB of PSNR (the albedo's rounding, under half a
-// step of 255 per channel; 16-bit heights move a hit by far less than a texel). Pairing and file
+// compare on the user's own texture sets and meshes (issue 14, items 1 and 2): `--material FILE
+// [--height-map FILE]`, repeated, beside the built-ins of --materials. The files are the built-in
+// cobbles as `material export` writes them, so their rows must reproduce the built-in's: the EXR
+// (linear albedo + height, read back exactly) to the last bit, the 8-bit sRGB albedo with its
+// 16-bit height map to 0.01 texel of uv error and 0.5 dB of PSNR (the albedo's rounding, under half
+// a step of 255 per channel; 16-bit heights move a hit by far less than a texel). Pairing and file
 // faults are one-line errors before any work, with no output folder left behind.
 #include <filesystem>
 #include <map>
@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/mesh_files.hpp"
 #include "support/run_cli.hpp"
 #include "support/text_file.hpp"
 
@@ -109,6 +110,50 @@ TEST_F(CompareMaterialFiles, ExportedFilesMeasureAsTheBuiltInDoes) {
     EXPECT_NE(
         testing::read_text(out / "report" / "index.html").find("cobbles, mine, cobbles-albedo"),
         std::string::npos);
+}
+
+// An OBJ and a glTF of the same sphere (the OBJ's frames estimated, the glTF's tangents its
+// own) with the exported texture set: both measured, and alike to 0.05 texel of uv error and
+// 0.2 % of coverage, three of the ~1700 pixels the ball covers at 96x54 (their frames differ
+// only at the uv seam, where the OBJ's tangents are one-sided chords, docs/meshes.md; measured:
+// one pixel).
+TEST_F(CompareMaterialFiles, YourOwnMeshesWithYourOwnTextureSet) {
+    testing::write_obj_sphere(dir / "ball.obj", 48, 24, true);
+    testing::write_gltf_sphere(dir / "ball.gltf", 48, 24);
+    const std::string obj = (dir / "ball.obj").string();
+    const std::string gltf = (dir / "ball.gltf").string();
+    const std::filesystem::path out = dir / "meshes";
+    std::string own = sweep;
+    own.replace(own.find("--meshes plane"), 14, "--meshes " + obj + "," + gltf);
+    const CliResult r =
+        run_cli(own + " --material " + (set / "cobbles-albedo.png").string() + " --height-map " +
+                (set / "cobbles-height.png").string() + " --out-dir " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::map<std::string, std::map<std::string, std::string>> by_obj;
+    int gltf_rows = 0;
+    const auto key = [](const std::map<std::string, std::string>& row) {
+        return row.at("elevation") + " " + row.at("technique") + " " + row.at("parameter");
+    };
+    const std::vector<std::map<std::string, std::string>> rows = read_rows(out / "results.csv");
+    for (const auto& row : rows) {
+        if (row.at("mesh") == obj) {
+            by_obj[key(row)] = row;
+        }
+    }
+    ASSERT_FALSE(by_obj.empty());
+    for (const auto& row : rows) {
+        if (row.at("mesh") != gltf) {
+            continue;
+        }
+        ++gltf_rows;
+        const auto& o = by_obj.at(key(row));
+        EXPECT_GT(std::stod(row.at("compared_pixels")), 500.0) << key(row);
+        EXPECT_NEAR(std::stod(row.at("uv_mean")), std::stod(o.at("uv_mean")), 0.05) << key(row);
+        EXPECT_NEAR(std::stod(row.at("coverage_mismatch")), std::stod(o.at("coverage_mismatch")),
+                    2e-3)
+            << key(row);
+    }
+    EXPECT_EQ(gltf_rows, int(by_obj.size()));
 }
 
 TEST_F(CompareMaterialFiles, PairingAndFileFaultsAreOneLineErrors) {

@@ -48,9 +48,10 @@ TEST_F(MeshPartsCli, ASunkSphereRendersOnBothBackendsAndTheSidecarSaysHow) {
 TEST_F(MeshPartsCli, BadMeshNamesAndDepthRulesAreOneLineErrors) {
     CliResult r = render("teapot", "--mesh plane+teapot");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("--mesh: mesh 'plane+teapot': unknown shape 'teapot' (expected one of: "
-                         "plane, cube, sphere, cylinder, torus; or several joined by '+'"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("--mesh: mesh 'plane+teapot': unknown shape 'teapot' (expected one of: "
+                   "plane, cube, sphere, cylinder, torus; or a mesh file (.obj, .gltf, .glb)"),
+        std::string::npos)
         << r.err;
     r = render("placed", "--mesh sphere@0:0");
     EXPECT_EQ(r.exit_code, 1);

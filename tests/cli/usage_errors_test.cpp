@@ -23,8 +23,15 @@ using testing::TempDir;
 
 // Each command, and what it requires besides (so that the unknown flag is what is refused).
 const std::vector<std::pair<std::string, std::string>> kCommands = {
-    {"render", ""}, {"gallery", ""}, {"compare", ""},   {"techniques", ""},
-    {"view", ""},   {"bench", ""},   {"bake cone", ""}, {"material export", "--out-dir unused"}};
+    {"render", ""},
+    {"gallery", ""},
+    {"compare", ""},
+    {"techniques", ""},
+    {"view", ""},
+    {"bench", ""},
+    {"bake cone", ""},
+    {"material export", "--out-dir unused"},
+    {"mesh export", "--out unused.obj"}};
 
 // One line, parallax's prefix, the given part, exit status 1.
 void expect_usage_error(const std::string& arguments, const std::string& part) {
@@ -114,8 +121,9 @@ TEST(UsageErrors, SharedFlagsMeanTheSameInEveryCommand) {
         {"--depth-scale", "uv units"},
         {"--light-radius", "degrees"}};
     int seen = 0;
-    for (const std::string command : {"render", "gallery", "compare", "bench", "view", "bake vdm",
-                                      "bake cone", "bake distance", "material export"}) {
+    for (const std::string command :
+         {"render", "gallery", "compare", "bench", "view", "bake vdm", "bake cone", "bake distance",
+          "material export", "mesh export"}) {
         const CliResult r = run_cli(command + " --help");
         ASSERT_EQ(r.exit_code, 0) << command;
         std::istringstream lines(r.out);

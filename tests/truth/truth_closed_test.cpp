@@ -11,6 +11,8 @@
 #include <embree3/rtcore.h>
 #include <gtest/gtest.h>
 
+#include "support/mesh_files.hpp"
+#include "support/temp_dir.hpp"
 #include "truth/truth_renderer.hpp"
 #include "truth/truth_scene_impl.hpp"
 
@@ -72,6 +74,30 @@ TEST(TruthClosed, CreasesAndPolesAreClosed) {
     for (const char* mesh : {"cube", "cylinder", "sphere", "torus"}) {
         EXPECT_LE(open_fraction(mesh, 4000), 1e-3) << mesh;
     }
+}
+
+// Imported meshes (core/mesh_import.hpp) are closed too: an OBJ sphere whose uv wraps only half
+// around (u from 0 to 0.5), so at its seam the two sides read different heights and their
+// displaced edges part (a crease wall closes them), and the glTF sphere under a node's scale.
+TEST(TruthClosed, ImportedMeshesAreClosed) {
+    const testing::TempDir dir;
+    testing::write_obj_sphere(dir / "half.obj", 32, 16, true, 0.5f);
+    testing::write_gltf_sphere(dir / "sphere.gltf", 32, 16, 0.8f);
+    for (const std::string file : {"half.obj", "sphere.gltf"}) {
+        EXPECT_LE(open_fraction((dir / file).string(), 4000), 1e-3) << file;
+    }
+    // The half-wrapped seam really parts: walls close it (a sphere whose uv wraps whole has
+    // walls only at its poles' fans).
+    const auto walls = [&](const std::string& file) {
+        SceneDescription d;
+        d.mesh = (dir / file).string();
+        d.material.builtin = "cobbles";
+        d.material.builtin_size = 64;
+        d.depth_scale = 0.1f;
+        return TruthScene(build_scene(d)).impl().mesh.wall_owners.size();
+    };
+    testing::write_obj_sphere(dir / "whole.obj", 32, 16, true, 1.0f);
+    EXPECT_GT(walls("half.obj"), walls("whole.obj") + 100) << "no seam walls";
 }
 
 }  // namespace
