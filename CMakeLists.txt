@@ -29,9 +29,12 @@ find_package(embree 3 CONFIG REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # header-only: libtinygltf-dev
+find_package(Threads REQUIRED)  # glslang's config names Threads::Threads without finding it
+find_package(glslang CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy egl)
+pkg_check_modules(SPIRV_CROSS REQUIRED IMPORTED_TARGET spirv-cross-c-shared)
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -79,7 +79,14 @@ parallax_module(eval)
 target_link_libraries(parallax_eval PUBLIC parallax_core parallax_bake parallax_cpu parallax_gpu
                       parallax_truth PRIVATE TBB::tbb fmt::fmt)
 
+# export: a technique's shader in another engine's language (glslang to SPIR-V, SPIRV-Cross
+# back out).
+parallax_module(export)
+target_link_libraries(parallax_export PUBLIC parallax_core
+                      PRIVATE glslang::glslang glslang::SPIRV
+                      glslang::glslang-default-resource-limits PkgConfig::SPIRV_CROSS fmt::fmt)
+
 # Every module, for the programs that use them all: the CLI and the tests.
 add_library(parallax_library INTERFACE)
 target_link_libraries(parallax_library INTERFACE parallax_core parallax_embree parallax_bake
-                      parallax_cpu parallax_truth parallax_gpu parallax_eval)
+                      parallax_cpu parallax_truth parallax_gpu parallax_eval parallax_export)

@@ -76,6 +76,7 @@ Action add_bench_command(CLI::App& app);
 Action add_bake_command(CLI::App& app);
 Action add_material_command(CLI::App& app);
 Action add_mesh_command(CLI::App& app);
+Action add_export_command(CLI::App& app);
 
 // Technique names (gallery's and bench's --techniques) in order; an unknown or repeated name is
 // an Error naming `flag`.

@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
     const parallax::cli::Action bake = parallax::cli::add_bake_command(app);
     const parallax::cli::Action material = parallax::cli::add_material_command(app);
     const parallax::cli::Action mesh = parallax::cli::add_mesh_command(app);
+    const parallax::cli::Action shader_export = parallax::cli::add_export_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
             material();
         } else if (app.got_subcommand("mesh")) {
             mesh();
+        } else if (app.got_subcommand("export")) {
+            shader_export();
         } else {
             techniques();
         }

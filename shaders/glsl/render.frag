@@ -30,8 +30,16 @@ void main() {
     SurfacePoint f;
     // The footprint first, outside any branch: fine derivatives within the 2x2 quad, which
     // the CPU renderer reproduces (docs/conventions.md, "Level of detail").
+#ifdef NO_FINE_DERIVATIVES
+    // GLSL ES 3.00 (WebGL2) has no fine derivatives: the quad's coarse ones, which differ from
+    // the CPU's in the quad's second row and column (an exported shader's choice, docs/
+    // integration.md; parallax's own programs never define this).
+    f.duv_dx = dFdx(v_uv);
+    f.duv_dy = dFdy(v_uv);
+#else
     f.duv_dx = dFdxFine(v_uv);
     f.duv_dy = dFdyFine(v_uv);
+#endif
     f.normal = normalize(v_normal);
     f.tangent = normalize(v_tangent - f.normal * dot(f.normal, v_tangent));
     f.bitangent = (v_bitangent_sign < 0.0f ? -1.0f : 1.0f) * cross(f.normal, f.tangent);

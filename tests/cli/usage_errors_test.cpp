@@ -31,7 +31,8 @@ const std::vector<std::pair<std::string, std::string>> kCommands = {
     {"bench", ""},
     {"bake cone", ""},
     {"material export", "--out-dir unused"},
-    {"mesh export", "--out unused.obj"}};
+    {"mesh export", "--out unused.obj"},
+    {"export", "--out unused.glsl"}};
 
 // One line, parallax's prefix, the given part, exit status 1.
 void expect_usage_error(const std::string& arguments, const std::string& part) {

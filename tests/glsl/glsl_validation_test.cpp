@@ -22,6 +22,7 @@
 #include "core/shader_sources.hpp"
 #include "core/technique_parameters.hpp"
 #include "core/techniques.hpp"
+#include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
 namespace parallax {
@@ -31,27 +32,8 @@ namespace fs = std::filesystem;
 
 const fs::path kShaderDir = fs::path(PARALLAX_SOURCE_DIR) / "shaders";
 
-struct ProcessResult {
-    int exit_code = -1;
-    std::string output;
-};
-
-// Runs a shell command, returning its exit status and its stdout and stderr together.
-ProcessResult run_command(const std::string& command) {
-    ProcessResult r;
-    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-    if (pipe == nullptr) {
-        r.output = "popen failed for: " + command;
-        return r;
-    }
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) {
-        r.output += buffer;
-    }
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using testing::ProcessResult;
+using testing::run_command;
 
 void write_file(const fs::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);

@@ -27,6 +27,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"truth", {"core", "cpu", "embree"}},
     {"gpu", {"core"}},
     {"eval", {"core", "bake", "cpu", "gpu", "truth"}},
+    {"export", {"core"}},
 };
 
 TEST(Layering, EveryModuleIncludesOnlyTheModulesBelowIt) {
