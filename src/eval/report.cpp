@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/html.hpp"
 #include "eval/heatmap.hpp"
+#include "eval/report_breakdown.hpp"
 
 namespace parallax {
 namespace {
@@ -213,12 +214,13 @@ std::string frontier_svg(const std::vector<VariantSummary>& summary) {
 
 // ---- page sections ---------------------------------------------------------------------------
 
-std::string summary_table(const std::vector<VariantSummary>& summary) {
+std::string summary_table(const std::vector<VariantSummary>& summary, Backend backend) {
     std::ostringstream h;
     h << "<table class=\"summary\">\n<thead><tr><th>#</th><th>technique</th><th>parameter</th>"
       << "<th>mean uv error<br>(texels)</th><th>p95 uv error<br>(texels)</th>"
       << "<th>&gt; 1 texel</th><th>coverage<br>mismatch</th><th>PSNR<br>(dB)</th>"
-      << "<th>SSIM</th><th>fetches<br>per pixel</th><th>ms per<br>frame</th><th>views</th>"
+      << "<th>SSIM</th><th>fetches<br>per pixel</th><th>ms per<br>frame (" << backend_name(backend)
+      << ")</th><th>views</th>"
       << "<th>on the<br>frontier</th></tr></thead>\n<tbody>\n";
     int rank = 0;
     for (const VariantSummary& v : summary) {
@@ -281,7 +283,8 @@ std::string animations_section(const SweepSpec& spec, const SweepResult& result)
     for (const SweepAnimation& a : result.animations) {
         const std::string name = variant_name(a.technique, a.parameter);
         h << fmt::format(
-            "<figure><img src=\"anim/{}\" width=\"{}\" height=\"{}\" alt=\"{}\"><figcaption>{}"
+            "<figure><img src=\"anim/{}\" tabindex=\"0\" width=\"{}\" height=\"{}\" "
+            "alt=\"{}\"><figcaption>{}"
             "{}</figcaption></figure>\n",
             html_escape(a.file), spec.animation_width, spec.animation_height, html_escape(name),
             html_escape(name),
@@ -302,7 +305,8 @@ std::string views_section(const SweepSpec& spec, const std::vector<SweepRow>& ro
           << "<div class=\"tiles\">\n"
           << fmt::format(
                  "<figure class=\"pair truth\"><div><img src=\"images/{}\" {} loading=\"lazy\" "
-                 "alt=\"truth\"><p>The ray-traced displaced surface: every frame of this view "
+                 "tabindex=\"0\" alt=\"truth\"><p>The ray-traced displaced surface: every frame of "
+                 "this view "
                  "is measured against it.</p></div><figcaption><b>truth</b></figcaption>"
                  "</figure>\n",
                  html_escape(first.truth_image), size);
@@ -311,7 +315,8 @@ std::string views_section(const SweepSpec& spec, const std::vector<SweepRow>& ro
             const std::string name = html_escape(variant_name(r.technique, r.parameter));
             h << fmt::format(
                 "<figure class=\"pair\"><div><img src=\"images/{}\" {} loading=\"lazy\" "
-                "alt=\"{}\"><img src=\"images/{}\" {} loading=\"lazy\" alt=\"{} uv error\"></div>"
+                "tabindex=\"0\" alt=\"{}\"><img src=\"images/{}\" {} loading=\"lazy\" "
+                "tabindex=\"0\" alt=\"{} uv error\"></div>"
                 "<figcaption><b>{}</b> &mdash; uv error {:.3f} mean, {:.2f} p95, {:.1f} % &gt; 1 "
                 "texel; coverage mismatch {:.2f} %; PSNR {:.1f} dB; {:.1f} fetches/px"
                 "</figcaption></figure>\n",
@@ -373,7 +378,7 @@ std::string own_shadows_section(const SweepSpec& spec, const std::vector<SweepRo
               << "<div class=\"anims\">\n";
             const auto tile = [&](const std::string& image, const std::string& caption) {
                 h << fmt::format(
-                    "<figure><img src=\"images/{}\" {} loading=\"lazy\" alt=\"{}\">"
+                    "<figure><img src=\"images/{}\" {} loading=\"lazy\" tabindex=\"0\" alt=\"{}\">"
                     "<figcaption>{}</figcaption></figure>\n",
                     html_escape(image), size, html_escape(caption), caption);
             };
@@ -461,6 +466,11 @@ figure.truth{outline:2px solid #f98c0a}
 figure.truth p{margin:0;align-self:center;font-size:.85em;color:#9ab}
 figcaption{font-size:.85em;margin-top:.4em}
 .view h3{margin:1.6em 0 .5em}
+.recommendation li{margin:.3em 0}
+img[tabindex]{cursor:zoom-in}
+img[tabindex]:focus{position:fixed;inset:0;margin:auto;width:min(96vw,calc(92vh*16/9));
+height:auto;z-index:10;cursor:zoom-out;image-rendering:pixelated;outline:4px solid #f98c0a;
+box-shadow:0 0 0 100vmax rgba(0,0,0,.8)}
 )";
 
 // Which level the searches fetch heights at (docs/conventions.md, "Level of detail").
@@ -655,9 +665,17 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
       << "<a href=\"../results.json\">results.json</a> (the sweep, the rows and this summary), "
       << "<a href=\"../animations.csv\">animations.csv</a> (shimmer per animation). "
       << "What the numbers mean: docs/metrics.md; how to read this page: docs/compare.md.</p>\n"
-      << "<nav><a href=\"#summary\">summary</a><a href=\"#frontier\">cost and quality</a>"
-      << own_shadows_links(result.rows)
+      << "<nav><a href=\"#recommendation\">which technique, where</a><a href=\"#summary\">"
+      << "summary</a><a href=\"#breakdown\">by elevation, mesh, material</a>"
+      << "<a href=\"#frontier\">cost and quality</a>" << own_shadows_links(result.rows)
       << "<a href=\"#animations\">animations</a><a href=\"#views\">every view</a></nav>\n"
+      << "<h2 id=\"recommendation\">Which technique, where</h2>\n<p>From this sweep's numbers "
+      << "alone, per camera elevation: the variant with the least mean uv error there, and the "
+      << "cheapest one whose error is within "
+      << fmt::format("{:.0f}", 100.0 * (kAsGoodFactor - 1.0))
+      << " % of it (shadow variants left out: they move no texel). Other materials, meshes and "
+      << "image sizes may choose otherwise: run compare on yours.</p>\n"
+      << recommendation_html(result.rows)
       << "<h2 id=\"summary\">Summary, best first</h2>\n<p>Each number is the mean over the "
       << "views of the per-frame value (uv error over the pixels both frames cover). "
       << fmt::format(
@@ -668,7 +686,11 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
              spec.backend == Backend::gpu ? " (ms per frame: the draw, uploads and the read-back)"
                                           : "",
              spec.truth_spp, spec.truth_spp, spec.truth_spp)
-      << summary_table(summary) << "<h2 id=\"frontier\">Cost and quality</h2>\n"
+      << summary_table(summary, spec.backend)
+      << "<h2 id=\"breakdown\">By elevation, mesh and material</h2>\n<p>Mean uv error "
+      << "(texels) of each technique's best variant over the whole sweep, restricted to one "
+      << "elevation, mesh or material; the least of each column in bold.</p>\n"
+      << breakdown_html(result.rows) << "<h2 id=\"frontier\">Cost and quality</h2>\n"
       << "<p>Mean uv error against mean technique fetches per pixel. Filled markers, joined by "
       << "the line, are the Pareto frontier: no other variant is both cheaper and more "
       << "accurate. A hollow marker is beaten on both counts by some variant on the line.</p>\n"

@@ -2,7 +2,10 @@
 // row per technique frame), animations.csv (one row per orbit animation: its shimmer),
 // results.json (the sweep spec, the rows, the per-variant summary and the animations) and
 // report/index.html, a self-contained page (inline CSS and SVG, no scripts, only
-// relative links to the sweep's own images and animations).
+// relative links to the sweep's own images and animations): the summary, a recommendation and
+// breakdowns by elevation, mesh and material (eval/report_breakdown.hpp), the cost/quality
+// frontier, the self-shadowing figures, the animations and every view; a click on an image
+// enlarges it (CSS :focus), a click elsewhere puts it back.
 #pragma once
 
 #include <filesystem>

@@ -248,6 +248,18 @@ TEST_F(CompareReport, EveryLinkInTheReportResolves) {
     EXPECT_EQ(html.find("<script"), std::string::npos) << "the report must need no scripts";
 }
 
+// The recommendation and breakdowns are on the page (their numbers: report_breakdown_test),
+// the summary's time says which backend drew the frames, and images enlarge on a click.
+TEST_F(CompareReport, RecommendsAndBreaksDownAndEnlarges) {
+    const std::string html = read_text(report() / "index.html");
+    for (const std::string part :
+         {"id=\"recommendation\"", "<ul class=\"recommendation\">\n<li>At 30&deg;: <b>",
+          "<h3>By elevation</h3>", "<h3>By mesh</h3>", "<h3>By material</h3>", "frame (cpu)</th>",
+          "tabindex=\"0\"", "img[tabindex]:focus"}) {
+        EXPECT_NE(html.find(part), std::string::npos) << part;
+    }
+}
+
 TEST_F(CompareReport, HasFrontierPlotAndLegend) {
     const std::string html = read_text(report() / "index.html");
     const std::size_t plot = html.find("<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\"");
