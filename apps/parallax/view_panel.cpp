@@ -54,6 +54,29 @@ void technique_picker(Technique& technique) {
     }
 }
 
+// Self-shadowing in the colour: off, the technique's own method where it has one, or the
+// horizon map's (any technique; baked in about a second the first time: docs/techniques/
+// horizon.md). A technique switched to that has no method of its own shows "off".
+void shadows_picker(SceneDescription& s) {
+    const bool own = technique_info(s.technique).shadow != nullptr;
+    std::vector<std::string> choices = {"off"};
+    if (own) {
+        choices.push_back("its own method");
+    }
+    choices.push_back("horizon map");
+    int index = 0;
+    if (s.shadows && s.shadow_method == ShadowMethod::horizon) {
+        index = int(choices.size()) - 1;
+    } else if (s.shadows && own) {
+        index = 1;
+    }
+    if (picker("shadows", choices, index)) {
+        s.shadows = index != 0;
+        s.shadow_method = choices[std::size_t(index)] == "horizon map" ? ShadowMethod::horizon
+                                                                       : ShadowMethod::own;
+    }
+}
+
 // The level of the techniques' height fetches (shading keeps the footprint's).
 void height_lod_picker(HeightLod& policy) {
     if (ImGui::BeginCombo("height LOD", height_lod_info(policy).name)) {
@@ -193,6 +216,7 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
     technique_picker(s.technique);
     parameter_sliders(s);
     height_lod_picker(s.height_lod);
+    shadows_picker(s);
     light_sliders(settings);
 
     // The built-ins, the sunk sphere (shapes that meet: the pixel depth offset's case), and a

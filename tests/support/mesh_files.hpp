@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -99,10 +100,12 @@ inline std::string base64(const std::vector<unsigned char>& bytes) {
 }
 
 // The sphere as glTF 2.0: POSITION, NORMAL, TANGENT and TEXCOORD_0, uint32 indices, one node
-// scaled by `scale` and moved by `offset`. glTF's v runs down the image, so the file's texcoord
-// is (u, 1 - v) and its bitangent N x T * w must point south: w = -1.
-inline void write_gltf_sphere(const std::filesystem::path& path, int columns, int rows,
-                              float scale = 1.0f, glm::vec3 offset = glm::vec3(0.0f)) {
+// scaled by `scale` and moved by `offset`; `binary` gets the buffer, and the JSON names it by
+// `buffer_uri` (empty: the .glb's own BIN chunk). glTF's v runs down the image, so the file's
+// texcoord is (u, 1 - v) and its bitangent N x T * w must point south: w = -1.
+inline std::string gltf_sphere_json(int columns, int rows, float scale, glm::vec3 offset,
+                                    std::vector<unsigned char>& binary,
+                                    const std::string& buffer_uri) {
     std::vector<float> positions, normals, tangents, uvs;
     for (int j = 0; j <= rows; ++j) {
         for (int i = 0; i <= columns; ++i) {
@@ -119,12 +122,12 @@ inline void write_gltf_sphere(const std::filesystem::path& path, int columns, in
     for (const glm::uvec3& t : sphere_triangles(columns, rows)) {
         indices.insert(indices.end(), {t.x, t.y, t.z});
     }
-    std::vector<unsigned char> bytes;
+    binary.clear();
     const auto append = [&](const void* data, std::size_t size) {
-        const std::size_t offset = bytes.size();
-        bytes.resize(offset + size);
-        std::memcpy(&bytes[offset], data, size);
-        return offset;
+        const std::size_t at = binary.size();
+        binary.resize(at + size);
+        std::memcpy(&binary[at], data, size);
+        return at;
     };
     const std::size_t p = append(positions.data(), positions.size() * 4);
     const std::size_t n = append(normals.data(), normals.size() * 4);
@@ -132,8 +135,8 @@ inline void write_gltf_sphere(const std::filesystem::path& path, int columns, in
     const std::size_t u = append(uvs.data(), uvs.size() * 4);
     const std::size_t x = append(indices.data(), indices.size() * 4);
     const std::size_t count = positions.size() / 3;
-    const auto view = [&](std::size_t offset, std::size_t length) {
-        return "{\"buffer\": 0, \"byteOffset\": " + std::to_string(offset) +
+    const auto view = [&](std::size_t at, std::size_t length) {
+        return "{\"buffer\": 0, \"byteOffset\": " + std::to_string(at) +
                ", \"byteLength\": " + std::to_string(length) + "}";
     };
     const auto accessor = [&](int view_index, int component, std::size_t elements,
@@ -142,14 +145,14 @@ inline void write_gltf_sphere(const std::filesystem::path& path, int columns, in
                ", \"componentType\": " + std::to_string(component) +
                ", \"count\": " + std::to_string(elements) + ", \"type\": \"" + type + "\"}";
     };
-    std::ofstream out(path);
+    std::ostringstream out;
     out << "{\"asset\": {\"version\": \"2.0\"}, \"scene\": 0, \"scenes\": [{\"nodes\": [0]}],\n"
         << "\"nodes\": [{\"mesh\": 0, \"scale\": [" << scale << ", " << scale << ", " << scale
         << "], \"translation\": [" << offset.x << ", " << offset.y << ", " << offset.z << "]}],\n"
         << "\"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": 0, \"NORMAL\": 1, "
            "\"TANGENT\": 2, \"TEXCOORD_0\": 3}, \"indices\": 4}]}],\n"
-        << "\"buffers\": [{\"byteLength\": " << bytes.size()
-        << ", \"uri\": \"data:application/octet-stream;base64," << base64(bytes) << "\"}],\n"
+        << "\"buffers\": [{\"byteLength\": " << binary.size()
+        << (buffer_uri.empty() ? "" : ", \"uri\": \"" + buffer_uri + "\"") << "}],\n"
         << "\"bufferViews\": [" << view(p, positions.size() * 4) << ", "
         << view(n, normals.size() * 4) << ", " << view(t, tangents.size() * 4) << ", "
         << view(u, uvs.size() * 4) << ", " << view(x, indices.size() * 4) << "],\n"
@@ -157,6 +160,40 @@ inline void write_gltf_sphere(const std::filesystem::path& path, int columns, in
         << accessor(1, 5126, count, "VEC3") << ", " << accessor(2, 5126, count, "VEC4") << ", "
         << accessor(3, 5126, count, "VEC2") << ", " << accessor(4, 5125, indices.size(), "SCALAR")
         << "]}\n";
+    return out.str();
+}
+
+// The sphere as a .gltf, its buffer embedded as a base64 data URI.
+inline void write_gltf_sphere(const std::filesystem::path& path, int columns, int rows,
+                              float scale = 1.0f, glm::vec3 offset = glm::vec3(0.0f)) {
+    std::vector<unsigned char> binary;
+    std::vector<unsigned char> ignored;
+    gltf_sphere_json(columns, rows, scale, offset, binary, "");  // the bytes, for the URI
+    std::ofstream(path) << gltf_sphere_json(
+        columns, rows, scale, offset, ignored,
+        "data:application/octet-stream;base64," + base64(binary));
+}
+
+// The sphere as a .glb: the 12-byte header, the JSON chunk (padded with spaces) and the BIN
+// chunk (padded with zeros), each a multiple of 4 bytes (glTF 2.0, "Binary glTF Layout").
+inline void write_glb_sphere(const std::filesystem::path& path, int columns, int rows) {
+    std::vector<unsigned char> binary;
+    std::string json = gltf_sphere_json(columns, rows, 1.0f, glm::vec3(0.0f), binary, "");
+    json.resize((json.size() + 3) / 4 * 4, ' ');
+    binary.resize((binary.size() + 3) / 4 * 4, 0);
+    const auto u32 = [](std::ofstream& out, std::uint32_t v) {
+        out.write(reinterpret_cast<const char*>(&v), 4);  // little-endian, as x86 is
+    };
+    std::ofstream out(path, std::ios::binary);
+    u32(out, 0x46546C67u);  // "glTF"
+    u32(out, 2u);
+    u32(out, std::uint32_t(12 + 8 + json.size() + 8 + binary.size()));
+    u32(out, std::uint32_t(json.size()));
+    u32(out, 0x4E4F534Au);  // "JSON"
+    out.write(json.data(), std::streamsize(json.size()));
+    u32(out, std::uint32_t(binary.size()));
+    u32(out, 0x004E4942u);  // "BIN\0"
+    out.write(reinterpret_cast<const char*>(binary.data()), std::streamsize(binary.size()));
 }
 
 }  // namespace parallax::testing

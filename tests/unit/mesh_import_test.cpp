@@ -83,6 +83,12 @@ TEST(MeshImport, AGltfSphereKeepsItsTangentsThroughItsNodesTransform) {
     }
 }
 
+TEST(MeshImport, ABinaryGlbReadsAsItsGltf) {
+    const testing::TempDir dir;
+    testing::write_glb_sphere(dir / "sphere.glb", 48, 24);
+    expect_sphere(import_mesh(dir / "sphere.glb"), 1.0f, glm::vec3(0.0f), 1e-5f, "glb");
+}
+
 TEST(MeshImport, AMirroredUvGivesTheBitangentSignMinusOne) {
     const testing::TempDir dir;
     // A unit square in the xy-plane facing +z, v running down -y: B = -(N x T).
