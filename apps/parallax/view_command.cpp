@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "gpu/gpu_renderer.hpp"
+#include "view_background_bake.hpp"
 #include "view_controls.hpp"
 #include "view_display.hpp"
 #include "view_panel.hpp"
@@ -47,12 +48,6 @@ void check_shader_technique(Technique technique) {
         throw Error(std::string("--technique: the viewer draws shader techniques on the GPU; '") +
                     info.name + "' is ray traced on the CPU (use parallax render)");
     }
-    if (!bakes_interactively(info.baked_data)) {
-        throw Error(std::string("--technique: the viewer does not draw '") + info.name +
-                    "' yet (its table takes too long to bake interactively; use parallax render "
-                    "--technique " +
-                    info.name + ")");
-    }
 }
 
 void save(const std::filesystem::path& path, glm::ivec2 size) {
@@ -78,8 +73,18 @@ void run_viewer(const ViewFlags& flags) {
     // Baked data (a table file, the cache, or a bake of about a second) when the technique needs
     // it: after a material change or a switch of technique. It stays while the depth slider
     // moves (bakes_interactively: such data bounds any depth).
+    // vdm's table takes tens of seconds: it bakes on a worker thread while bump stands in,
+    // except in a scripted run (--frames, --screenshot), which waits for it.
     BakedDataSource baked_data(flags.scene.bake_settings());
-    baked_data.attach(scene);
+    BackgroundBake background(flags.scene.bake_settings());
+    const bool scripted = flags.frames > 0 || !flags.screenshot.empty();
+    const auto attach = [&](Scene& s) {
+        baked_data.attach(s, interactive_kinds(scene_data_kinds(s.description)));
+        if (!background.attach(s, scripted)) {
+            s.description.technique = Technique::bump;  // reads nothing baked
+        }
+    };
+    attach(scene);
 
     ViewWindow window(width, height, "parallax view");
     GpuRenderer renderer{GpuRenderer::UseCurrentContext{}};
@@ -100,7 +105,9 @@ void run_viewer(const ViewFlags& flags) {
         if (close_key_pressed(window)) {
             window.request_close();
         }
-        if (view_panel(settings, {renderer.renderer(), gpu_ms, frame_ms, display.legend_texture()},
+        if (view_panel(settings,
+                       {renderer.renderer(), gpu_ms, frame_ms, display.legend_texture(),
+                        background.status()},
                        start_collapsed)) {
             scene = build_scene(settings.scene);
         }
@@ -109,7 +116,7 @@ void run_viewer(const ViewFlags& flags) {
             scene.description = settings.scene;
             scene.description.width = size.x;
             scene.description.height = size.y;
-            baked_data.attach(scene);  // nothing to do unless a slot it reads is empty
+            attach(scene);  // nothing to do unless a slot it reads is empty or out of date
             gpu_ms = renderer.draw(scene) * 1e3;
             display.draw(
                 renderer.targets(),

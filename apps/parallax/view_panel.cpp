@@ -164,9 +164,7 @@ void fetch_legend(unsigned texture, int heat_max) {
 std::vector<Technique> viewer_techniques() {
     std::vector<Technique> out;
     for (const TechniqueInfo& t : shader_techniques()) {
-        if (bakes_interactively(t.baked_data)) {
-            out.push_back(t.id);
-        }
+        out.push_back(t.id);
     }
     return out;
 }
@@ -255,6 +253,10 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
                     status.frame_ms);
     }
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + kItemWidth * 1.6f);
+    if (!status.baking.empty()) {
+        ImGui::TextColored(ImVec4(0.98f, 0.55f, 0.04f, 1.0f), "%s; bump meanwhile",
+                           status.baking.c_str());
+    }
     ImGui::TextUnformatted(status.renderer.c_str());
     ImGui::PopTextWrapPos();
     ImGui::End();

@@ -27,8 +27,8 @@ struct ViewSettings {
 // The mesh picker's shapes that meet, besides the built-ins.
 inline constexpr const char* kViewerSunkSphere = "plane+sphere@0:0:0:0.5";
 
-// The techniques the viewer offers: the shader techniques whose baked data bakes in about a
-// second (not vdm yet: its table takes tens of seconds, docs/techniques/vdm.md, "Limits").
+// The techniques the viewer offers: every shader technique (vdm's table bakes in the
+// background: view_background_bake.hpp).
 std::vector<Technique> viewer_techniques();
 
 // The panel's initial state for `scene`: its material selected, its light's direction (a point
@@ -40,6 +40,7 @@ struct PanelStatus {
     double gpu_ms;                // the last draw's GPU time (GL timer query)
     double frame_ms;              // wall time of the last frame, panel and display included
     unsigned legend_texture;      // ViewDisplay::legend_texture()
+    std::string baking;           // BackgroundBake::status(): what bump stands in for, or ""
 };
 
 // Builds the panel for this frame and applies its edits to `settings`. Returns true when the

@@ -200,6 +200,26 @@ TEST(View, BakesTheRelaxedConeMapAndPyramidForRelaxedCone) {
     expect_viewer_bakes("relaxed-cone", "relaxed cone map", {"relaxed-cone", "maxmip"});
 }
 
+// vdm (issue 14, item 5): its table bakes on a worker thread in an interactive session (bump
+// stands in meanwhile); a scripted run waits for it. Here from a small table file (32² texels,
+// under a second), and the picture is vdm's, not the stand-in's: it moves texels that bump
+// does not.
+TEST(View, DrawsVdmFromItsTable) {
+    ASSERT_TRUE(xvfb_available());
+    TempDir dir;
+    const std::string table = (dir / "bricks.vdm").string();
+    const CliResult bake = run_shell(std::string(PARALLAX_CLI) +
+                                     " bake vdm --material-size 64 --table-size 32 --out " + table);
+    ASSERT_EQ(bake.exit_code, 0) << bake.err;
+    const CliResult vdm =
+        view_under_xvfb(dir / "vdm.png", "--technique vdm --material-size 64 --vdm-table " + table);
+    ASSERT_EQ(vdm.exit_code, 0) << vdm.err;
+    const CliResult bump = view_under_xvfb(dir / "bump.png", "--technique bump --material-size 64");
+    ASSERT_EQ(bump.exit_code, 0) << bump.err;
+    EXPECT_GT(changed_fraction(load_image(dir / "vdm.png"), load_image(dir / "bump.png")),
+              kMinChanged);
+}
+
 TEST(View, WithoutADisplayFailsInOneLineNamingIt) {
     TempDir dir;
     const CliResult r = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PARALLAX_CLI) +
@@ -218,11 +238,6 @@ TEST(View, RejectsTruthAndBadScreenshotPaths) {
     const CliResult truth = run_shell(cli + "--technique truth");
     EXPECT_NE(truth.exit_code, 0);
     EXPECT_NE(truth.err.find("--technique"), std::string::npos) << truth.err;
-    // vdm's table takes tens of seconds to bake: refused, naming the flag and what to use.
-    const CliResult vdm = run_shell(cli + "--technique vdm");
-    EXPECT_NE(vdm.exit_code, 0);
-    EXPECT_NE(vdm.err.find("--technique"), std::string::npos) << vdm.err;
-    EXPECT_NE(vdm.err.find("parallax render --technique vdm"), std::string::npos) << vdm.err;
     const CliResult extension = run_shell(cli + "--screenshot " + (dir / "shot.jpg").string());
     EXPECT_NE(extension.exit_code, 0);
     EXPECT_NE(extension.err.find("--screenshot"), std::string::npos) << extension.err;

@@ -1,0 +1,75 @@
+#include "view_background_bake.hpp"
+
+#include <fmt/format.h>
+
+namespace parallax::cli {
+
+DataKinds interactive_kinds(DataKinds kinds) {
+    DataKinds out = 0;
+    for (const BakerInfo& baker : all_bakers()) {
+        if ((kinds & data_kind_bit(baker.kind)) != 0 && baker.interactive) {
+            out |= data_kind_bit(baker.kind);
+        }
+    }
+    return out;
+}
+
+BackgroundBake::BackgroundBake(BakeSettings settings) : settings_(std::move(settings)) {
+    settings_.log = nullptr;  // no progress line over the window's terminal output
+}
+
+BackgroundBake::~BackgroundBake() {
+    if (busy_) {
+        running_.result.wait();
+    }
+}
+
+bool BackgroundBake::attach(Scene& scene, bool wait) {
+    const DataKinds kinds = scene_data_kinds(scene.description);
+    bool ready = true;
+    for (const BakerInfo& baker : all_bakers()) {
+        if ((kinds & data_kind_bit(baker.kind)) == 0 || baker.interactive) {
+            continue;
+        }
+        const std::size_t k = std::size_t(baker.kind);
+        const std::string key = baker.scene_key(scene);
+        if (busy_ && (wait || running_.result.wait_for(std::chrono::seconds(0)) ==
+                                  std::future_status::ready)) {
+            busy_ = false;
+            done_[std::size_t(running_.kind)] = {running_.key, running_.result.get()};
+        }
+        if (done_[k].second && done_[k].first == key) {
+            scene.baked[k] = done_[k].second;
+            continue;
+        }
+        scene.baked[k].reset();  // another depth's or material's table would draw wrongly
+        ready = false;
+        if (!busy_) {
+            // A copy: the scene goes on changing while the worker reads it.
+            running_ = {baker.kind, key,
+                        std::async(std::launch::async,
+                                   [copy = scene, for_scene = baker.for_scene,
+                                    settings = settings_] { return for_scene(copy, settings); }),
+                        std::chrono::steady_clock::now()};
+            busy_ = true;
+        }
+        if (wait) {
+            return attach(scene, true);  // the bake just started (or the newest key's) finishes
+        }
+    }
+    return ready;
+}
+
+std::string BackgroundBake::status() const {
+    if (!busy_) {
+        return "";
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - running_.started).count();
+    return fmt::format(
+        "baking {}'s table: {:.0f} s (once per material and depth, then from the "
+        "cache)",
+        data_kind_info(running_.kind).name, seconds);
+}
+
+}  // namespace parallax::cli
