@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
+
 namespace parallax::cli {
 
 DataKinds interactive_kinds(DataKinds kinds) {
@@ -36,7 +38,15 @@ bool BackgroundBake::attach(Scene& scene, bool wait) {
         if (busy_ && (wait || running_.result.wait_for(std::chrono::seconds(0)) ==
                                   std::future_status::ready)) {
             busy_ = false;
-            done_[std::size_t(running_.kind)] = {running_.key, running_.result.get()};
+            try {
+                done_[std::size_t(running_.kind)] = {running_.key, running_.result.get()};
+            } catch (const Error& e) {
+                if (wait) {
+                    throw;
+                }
+                // A window stays open: e.g. --vdm-table FILE after the depth slider moved.
+                failed_ = {running_.key, e.what()};
+            }
         }
         if (done_[k].second && done_[k].first == key) {
             scene.baked[k] = done_[k].second;
@@ -44,7 +54,7 @@ bool BackgroundBake::attach(Scene& scene, bool wait) {
         }
         scene.baked[k].reset();  // another depth's or material's table would draw wrongly
         ready = false;
-        if (!busy_) {
+        if (!busy_ && failed_.first != key) {
             // A copy: the scene goes on changing while the worker reads it.
             running_ = {baker.kind, key,
                         std::async(std::launch::async,
@@ -60,8 +70,15 @@ bool BackgroundBake::attach(Scene& scene, bool wait) {
     return ready;
 }
 
-std::string BackgroundBake::status() const {
+std::string BackgroundBake::status(const Scene& scene) const {
     if (!busy_) {
+        const DataKinds kinds = scene_data_kinds(scene.description);
+        for (const BakerInfo& baker : all_bakers()) {
+            if ((kinds & data_kind_bit(baker.kind)) != 0 && !baker.interactive &&
+                !failed_.first.empty() && failed_.first == baker.scene_key(scene)) {
+                return failed_.second;
+            }
+        }
         return "";
     }
     const double seconds =

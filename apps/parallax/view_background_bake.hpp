@@ -23,10 +23,12 @@ class BackgroundBake {
     // scene's current key (material, depth, ...) is ready; otherwise starts its bake (or keeps
     // the running one: the newest key is baked next) and clears the slot. True when every such
     // kind is attached. `wait`: block until it is (scripted runs: --frames, --screenshot).
-    // Rethrows a failed bake's error.
+    // A failed bake's error is rethrown when waiting; otherwise status() shows it and that key
+    // is not baked again (a --vdm-table FILE after the depth slider moved away from its depth).
     bool attach(Scene& scene, bool wait);
-    // What is being baked and for how long: "vdm's table: 12 s"; empty when nothing runs.
-    std::string status() const;
+    // What is being baked and for how long ("baking vdm's table: 12 s ..."), or why the scene's
+    // table failed; empty when neither.
+    std::string status(const Scene& scene) const;
 
   private:
     struct Bake {
@@ -39,6 +41,7 @@ class BackgroundBake {
     BakeSettings settings_;
     Bake running_;
     bool busy_ = false;
+    std::pair<std::string, std::string> failed_;  // the key of the last failed bake, and why
     // The last finished table of each kind and its key.
     std::array<std::pair<std::string, std::shared_ptr<const BakedTextures>>, kDataKindCount> done_;
 };

@@ -107,7 +107,7 @@ void run_viewer(const ViewFlags& flags) {
         }
         if (view_panel(settings,
                        {renderer.renderer(), gpu_ms, frame_ms, display.legend_texture(),
-                        background.status()},
+                        background.status(scene)},
                        start_collapsed)) {
             scene = build_scene(settings.scene);
         }
