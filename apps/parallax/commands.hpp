@@ -88,4 +88,8 @@ std::vector<Technique> parse_techniques(const std::vector<std::string>& names,
 void check_output_path(const std::string& output, const std::string& extension,
                        const std::string& flag, const ProtectedInputs& inputs);
 
+// A 0-or-1 flag's value (--pixel-depth-offset): true for 1; throws Error
+// "<flag>: expected 0 or 1, got N" for anything else.
+bool switch_value(int value, const std::string& flag);
+
 }  // namespace parallax::cli

@@ -192,13 +192,8 @@ SweepSpec describe(const CompareFlags& f) {
         s.distance = f.distance;
     if (f.has("--light-radius"))
         s.light_radius = f.light_radius;
-    if (f.has("--pixel-depth-offset")) {
-        if (f.pixel_depth_offset != 0 && f.pixel_depth_offset != 1) {
-            throw Error("--pixel-depth-offset: expected 0 or 1, got " +
-                        std::to_string(f.pixel_depth_offset));
-        }
-        s.pixel_depth_offset = f.pixel_depth_offset == 1;
-    }
+    if (f.has("--pixel-depth-offset"))
+        s.pixel_depth_offset = switch_value(f.pixel_depth_offset, "--pixel-depth-offset");
     if (f.has("--animation-frames"))
         s.animation_frames = f.animation_frames;
     s.backend = parse_backend(f.backend);

@@ -7,7 +7,6 @@
 
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
-#include "core/error.hpp"
 #include "core/protected_inputs.hpp"
 #include "export/shader_export.hpp"
 
@@ -53,11 +52,7 @@ Action add_export_command(CLI::App& app) {
         const Technique technique = technique_from_name(flags->technique);
         o.language = shader_language_from_name(flags->language, "--lang");
         o.stage = shader_stage_from_name(flags->stage, "--stage");
-        if (flags->pixel_depth_offset != 0 && flags->pixel_depth_offset != 1) {
-            throw Error("--pixel-depth-offset: expected 0 or 1, got " +
-                        std::to_string(flags->pixel_depth_offset));
-        }
-        o.pixel_depth_offset = flags->pixel_depth_offset == 1;
+        o.pixel_depth_offset = switch_value(flags->pixel_depth_offset, "--pixel-depth-offset");
         check_output_path(flags->out, shader_language_extension(o.language), "--out",
                           ProtectedInputs());
         const std::string source = export_shader(technique, o);

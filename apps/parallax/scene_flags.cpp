@@ -356,11 +356,7 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         }
     }
     if (has("--pixel-depth-offset", {"pixel_depth_offset"})) {
-        if (pixel_depth_offset != 0 && pixel_depth_offset != 1) {
-            throw Error("--pixel-depth-offset: expected 0 or 1, got " +
-                        std::to_string(pixel_depth_offset));
-        }
-        s.pixel_depth_offset = pixel_depth_offset == 1;
+        s.pixel_depth_offset = switch_value(pixel_depth_offset, "--pixel-depth-offset");
     }
     if (has("--height-lod", {"height_lod"}))
         s.height_lod = height_lod_from_name(height_lod, "--height-lod");
@@ -407,6 +403,13 @@ BakeSettings SceneFlags::bake_settings() const {
         settings.table_files[k] = table_files[k];
     }
     return settings;
+}
+
+bool switch_value(int value, const std::string& flag) {
+    if (value != 0 && value != 1) {
+        throw Error(flag + ": expected 0 or 1, got " + std::to_string(value));
+    }
+    return value == 1;
 }
 
 void check_output_path(const std::string& output, const std::string& extension,

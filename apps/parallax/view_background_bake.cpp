@@ -16,6 +16,22 @@ DataKinds interactive_kinds(DataKinds kinds) {
     return out;
 }
 
+namespace {
+
+// The bakers of the kinds `scene` reads that are too slow to bake between two frames.
+std::vector<const BakerInfo*> slow_bakers(const Scene& scene) {
+    const DataKinds kinds = scene_data_kinds(scene.description);
+    std::vector<const BakerInfo*> bakers;
+    for (const BakerInfo& baker : all_bakers()) {
+        if ((kinds & data_kind_bit(baker.kind)) != 0 && !baker.interactive) {
+            bakers.push_back(&baker);
+        }
+    }
+    return bakers;
+}
+
+}  // namespace
+
 BackgroundBake::BackgroundBake(BakeSettings settings) : settings_(std::move(settings)) {
     settings_.log = nullptr;  // no progress line over the window's terminal output
 }
@@ -27,12 +43,9 @@ BackgroundBake::~BackgroundBake() {
 }
 
 bool BackgroundBake::attach(Scene& scene, bool wait) {
-    const DataKinds kinds = scene_data_kinds(scene.description);
     bool ready = true;
-    for (const BakerInfo& baker : all_bakers()) {
-        if ((kinds & data_kind_bit(baker.kind)) == 0 || baker.interactive) {
-            continue;
-        }
+    for (const BakerInfo* slow : slow_bakers(scene)) {
+        const BakerInfo& baker = *slow;
         const std::size_t k = std::size_t(baker.kind);
         const std::string key = baker.scene_key(scene);
         if (busy_ && (wait || running_.result.wait_for(std::chrono::seconds(0)) ==
@@ -72,10 +85,8 @@ bool BackgroundBake::attach(Scene& scene, bool wait) {
 
 std::string BackgroundBake::status(const Scene& scene) const {
     if (!busy_) {
-        const DataKinds kinds = scene_data_kinds(scene.description);
-        for (const BakerInfo& baker : all_bakers()) {
-            if ((kinds & data_kind_bit(baker.kind)) != 0 && !baker.interactive &&
-                !failed_.first.empty() && failed_.first == baker.scene_key(scene)) {
+        for (const BakerInfo* baker : slow_bakers(scene)) {
+            if (!failed_.first.empty() && failed_.first == baker->scene_key(scene)) {
                 return failed_.second;
             }
         }

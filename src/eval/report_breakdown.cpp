@@ -73,20 +73,24 @@ std::string degrees_list(const std::vector<float>& elevations) {
     return text;
 }
 
-// One table: a row per technique (its best variant overall), a column per axis value.
-template <class Value>
-std::string table(const std::vector<SweepRow>& rows, const std::string& axis,
-                  const std::vector<Value>& values,
-                  const std::function<bool(const SweepRow&, const Value&)>& in,
-                  const std::function<std::string(const Value&)>& label) {
-    const std::vector<VariantSummary> overall = summarize(rows);
-    std::vector<const VariantSummary*> best_per_technique;
-    for (const VariantSummary& v : overall) {  // best first: the first of each technique
-        if (std::none_of(best_per_technique.begin(), best_per_technique.end(),
-                         [&](const VariantSummary* b) { return b->technique == v.technique; })) {
-            best_per_technique.push_back(&v);
+// Each technique's variant with the least mean uv error over all `rows`, best first.
+std::vector<VariantSummary> best_per_technique(const std::vector<SweepRow>& rows) {
+    std::vector<VariantSummary> best;
+    for (const VariantSummary& v : summarize(rows)) {  // best first: the first of each technique
+        if (std::none_of(best.begin(), best.end(),
+                         [&](const VariantSummary& b) { return b.technique == v.technique; })) {
+            best.push_back(v);
         }
     }
+    return best;
+}
+
+// One table: a row per technique (`best`: its best variant overall), a column per axis value.
+template <class Value>
+std::string table(const std::vector<SweepRow>& rows, const std::vector<VariantSummary>& best,
+                  const std::string& axis, const std::vector<Value>& values,
+                  const std::function<bool(const SweepRow&, const Value&)>& in,
+                  const std::function<std::string(const Value&)>& label) {
     std::vector<std::map<std::string, double>> columns;  // variant name -> uv mean
     for (const Value& value : values) {
         std::map<std::string, double> column;
@@ -102,8 +106,8 @@ std::string table(const std::vector<SweepRow>& rows, const std::string& axis,
         h << "<th>" << label(value) << "</th>";
     }
     h << "</tr></thead>\n<tbody>\n";
-    for (const VariantSummary* v : best_per_technique) {
-        const std::string name = variant_name(v->technique, v->parameter);
+    for (const VariantSummary& v : best) {
+        const std::string name = variant_name(v.technique, v.parameter);
         h << "<tr><td>" << html_escape(name) << "</td>";
         for (const auto& column : columns) {
             const auto it = column.find(name);
@@ -112,8 +116,8 @@ std::string table(const std::vector<SweepRow>& rows, const std::string& axis,
                 continue;
             }
             double least = it->second;
-            for (const VariantSummary* o : best_per_technique) {
-                const auto other = column.find(variant_name(o->technique, o->parameter));
+            for (const VariantSummary& o : best) {
+                const auto other = column.find(variant_name(o.technique, o.parameter));
                 least = other == column.end() ? least : std::min(least, other->second);
             }
             h << (it->second == least ? fmt::format("<td><b>{:.3f}</b></td>", it->second)
@@ -183,16 +187,17 @@ std::string breakdown_html(const std::vector<SweepRow>& all_rows) {
         distinct<std::string>(rows, [](const SweepRow& r) { return r.mesh; });
     const std::vector<std::string> materials =
         distinct<std::string>(rows, [](const SweepRow& r) { return r.material; });
+    const std::vector<VariantSummary> best = best_per_technique(rows);
     return table<float>(
-               rows, "elevation", elevations,
+               rows, best, "elevation", elevations,
                [](const SweepRow& r, const float& e) { return r.elevation == e; },
                [](const float& e) { return fmt::format("{:g}&deg;", e); }) +
            table<std::string>(
-               rows, "mesh", meshes,
+               rows, best, "mesh", meshes,
                [](const SweepRow& r, const std::string& m) { return r.mesh == m; },
                [](const std::string& m) { return html_escape(m); }) +
            table<std::string>(
-               rows, "material", materials,
+               rows, best, "material", materials,
                [](const SweepRow& r, const std::string& m) { return r.material == m; },
                [](const std::string& m) { return html_escape(m); });
 }

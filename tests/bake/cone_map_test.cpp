@@ -270,27 +270,16 @@ TEST(ConeMapFile, DamageIsAnErrorNamingTheFault) {
     const std::filesystem::path good = dir / "good.pxcone";
     ConeMap map = bake_cone_map(bake_max_pyramid(random_field(7, 5, 3)));
     write_cone_map_file(good, map, kHash);
-    const std::string bytes = testing::read_text(good);
-    const auto expect_error = [&](const std::filesystem::path& path, const std::string& part,
-                                  std::optional<std::uint64_t> hash = std::nullopt) {
-        testing::expect_file_error([&] { read_cone_map_file(path, hash); }, path, part);
+    const auto read = [](const std::filesystem::path& path, std::optional<std::uint64_t> hash) {
+        read_cone_map_file(path, hash);
     };
-    const auto variant = [&](const std::string& name, const std::string& b) {
-        testing::write_text(dir / name, b);
-        return dir / name;
-    };
-    std::string magic = bytes;
-    magic[4] = 'X';
-    expect_error(variant("magic", magic), "is not a cone map file");
-    expect_error(variant("cut", bytes.substr(0, bytes.size() - 4)), "is truncated");
-    expect_error(variant("long", bytes + "x"), "has extra bytes");
-    std::string payload = bytes;
-    payload[50] ^= 1;
-    expect_error(variant("payload", payload), "payload checksum");
-    expect_error(good, "was baked from material", kHash + 1);
+    testing::expect_baked_frame_faults(dir.path(), good, "is not a cone map file", 50, kHash + 1,
+                                       read);
     map.cells[3].ratios[2] = -1.0f;  // written whole, checksums right: only the value is wrong
-    write_cone_map_file(dir / "negative.pxcone", map, kHash);
-    expect_error(dir / "negative.pxcone", "negative cone ratio");
+    const std::filesystem::path negative = dir / "negative.pxcone";
+    write_cone_map_file(negative, map, kHash);
+    testing::expect_file_error([&] { read(negative, std::nullopt); }, negative,
+                               "negative cone ratio");
 }
 
 TEST(ConeMapFile, CachePathFollowsXdgAndEveryKeyInput) {

@@ -169,11 +169,6 @@ TEST(HorizonMap, AzimuthCountsOutsideTheLayoutAreRefused) {
     }
 }
 
-void expect_read_error(const std::filesystem::path& path, const std::string& part,
-                       std::optional<std::uint64_t> hash = std::nullopt) {
-    testing::expect_file_error([&] { read_horizon_map_file(path, hash); }, path, part);
-}
-
 TEST(HorizonMapFile, RoundTripIsExactAndDamageIsAnErrorNamingTheFault) {
     testing::TempDir dir;
     const std::filesystem::path good = dir / "good.pxhorizon";
@@ -185,20 +180,11 @@ TEST(HorizonMapFile, RoundTripIsExactAndDamageIsAnErrorNamingTheFault) {
     EXPECT_EQ(read.map.azimuths, 12);
     EXPECT_EQ(read.map.codes, map.codes);
     EXPECT_THROW(write_horizon_map_file(good, map, kHash), Error);  // never overwritten unasked
-    const std::string bytes = testing::read_text(good);
-    const auto variant = [&](const std::string& name, std::string b) {
-        testing::write_text(dir / name, b);
-        return dir / name;
-    };
-    std::string magic = bytes;
-    magic[4] = 'X';
-    expect_read_error(variant("magic", magic), "is not a horizon map file");
-    expect_read_error(variant("cut", bytes.substr(0, bytes.size() - 4)), "is truncated");
-    expect_read_error(variant("long", bytes + "x"), "has extra bytes");
-    std::string payload = bytes;
-    payload[60] ^= 1;
-    expect_read_error(variant("payload", payload), "payload checksum");
-    expect_read_error(good, "was baked from material", kHash + 1);
+    testing::expect_baked_frame_faults(
+        dir.path(), good, "is not a horizon map file", 60, kHash + 1,
+        [](const std::filesystem::path& path, std::optional<std::uint64_t> hash) {
+            read_horizon_map_file(path, hash);
+        });
 }
 
 TEST(HorizonMapFile, CachePathFollowsXdgAndEveryKeyInput) {

@@ -148,20 +148,12 @@ TEST(MaxPyramidFile, DamageIsAnErrorNamingTheFault) {
     testing::TempDir dir;
     const std::filesystem::path good = dir / "good.pxmaxmip";
     write_max_pyramid_file(good, bake_max_pyramid(random_heights(7, 5, 3)), kHash);
+    testing::expect_baked_frame_faults(
+        dir.path(), good, "is not a max pyramid file", 60, kHash + 1,
+        [](const std::filesystem::path& path, std::optional<std::uint64_t> hash) {
+            read_max_pyramid_file(path, hash);
+        });
     const std::string bytes = testing::read_text(good);
-    const auto variant = [&](const std::string& name, std::string b) {
-        testing::write_text(dir / name, b);
-        return dir / name;
-    };
-    std::string magic = bytes;
-    magic[4] = 'X';
-    expect_read_error(variant("magic", magic), "is not a max pyramid file");
-    expect_read_error(variant("cut", bytes.substr(0, bytes.size() - 4)), "is truncated");
-    expect_read_error(variant("long", bytes + "x"), "has extra bytes");
-    std::string payload = bytes;
-    payload[60] ^= 1;
-    expect_read_error(variant("payload", payload), "payload checksum");
-    expect_read_error(good, "was baked from material", kHash + 1);
     // A header that claims the largest size over a small payload (its checksum made right): an
     // error from the file's size, before 4 GB are allocated for the payload.
     std::string huge = bytes;
@@ -174,7 +166,8 @@ TEST(MaxPyramidFile, DamageIsAnErrorNamingTheFault) {
     for (int i = 0; i < 8; ++i) {
         huge[std::size_t(36 + i)] = char((checksum >> (8 * i)) & 0xff);
     }
-    expect_read_error(variant("huge", huge), "is truncated: expected 4652881280 bytes");
+    testing::write_text(dir / "huge", huge);
+    expect_read_error(dir / "huge", "is truncated: expected 4652881280 bytes");
 }
 
 TEST(MaxPyramidFile, CachePathFollowsXdgAndEveryKeyInput) {
