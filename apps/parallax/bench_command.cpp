@@ -188,8 +188,8 @@ Action add_bench_command(CLI::App& app) {
         const bool timed = gpu && timer_measures_draws(gpu_renderer->renderer());
         std::printf("# %s, %s, height LOD %s, median of %d frames, ms per frame (%s)\n",
                     gpu ? ("gpu (" + gpu_renderer->renderer() + ")").c_str() : "cpu",
-                    flags->scene.material.c_str(), height_lod_info(description.height_lod).name,
-                    flags->frames,
+                    material_source_name(base.material).c_str(),
+                    height_lod_info(description.height_lod).name, flags->frames,
                     timed ? "the draw: GPU timer / wall"
                     : gpu ? "wall time of the draw; a software rasterizer's GPU timer measures "
                             "nothing, so it is left out"

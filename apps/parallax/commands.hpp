@@ -21,14 +21,18 @@ using Action = std::function<void()>;
 // defaults and of --scene FILE, in that order.
 struct SceneFlags {
     std::string scene_file;
-    std::string material = "bricks";
-    std::string height_map;
+    // --material NAME|FILE and --height-map FILE, each repeatable only where several_materials
+    // (gallery); paired by their order on the command line (paired_height_maps).
+    std::vector<std::string> materials;
+    std::vector<std::string> height_maps;
+    bool several_materials = false;  // set before add_to
     bool depth_map = false;
+    HeightReading height_reading;  // --height-channel, --height-midlevel, --height-scale
     int material_size = 512;
     std::string technique = "pom";
     std::string mesh = "plane";
     int segments = 64;
-    float uv_tiling = 1.0f;
+    std::string uv_tiling = "1";  // U or U,V
     std::string size = "1280x720";
     std::string camera = "30,35,3.2";
     float fov = 40.0f;
@@ -47,18 +51,23 @@ struct SceneFlags {
     std::array<std::string, kDataKindCount> table_files;
 
     std::vector<CLI::Option*> options;  // to tell which flags were given
+    const CLI::App* command = nullptr;  // add_to's: for the order of --material and --height-map
 
     void add_to(CLI::App& app, bool with_technique);
     // Takes one of add_to's flags off `app` again, for a command where it would be accepted
     // and ignored (view and bench have no --size: the window's size, --sizes).
     void remove_from(CLI::App& app, const std::string& flag);
-    // The material's flags alone (--material, --height-map, --depth-map, --material-size), for
-    // commands that read a material but render no scene (bake).
+    // The material's flags alone (--material, --height-map, --depth-map, the height reading's,
+    // --material-size), for commands that read a material but render no scene (bake).
     void add_material_to(CLI::App& app);
     // The scene, validated (core/scene_validation.hpp). `rendered`: the techniques a command
     // renders (gallery's and bench's --techniques; empty: the scene's own technique); a flag
     // or key that none of them reads (--vdm-table, --shadows, "shadows") is an error.
-    SceneDescription describe(std::span<const Technique> rendered = {}) const;
+    // `material`: which of several --material (several_materials), in the order given.
+    SceneDescription describe(std::span<const Technique> rendered = {},
+                              std::size_t material = 0) const;
+    // How many scenes describe() tells apart by `material`: the --material count, at least 1.
+    std::size_t material_count() const;
     // Every file the scene is read from: the flags' and those named inside --scene FILE
     // (`description` is describe()'s), so that no output overwrites one of them.
     ProtectedInputs inputs(const SceneDescription& description) const;
@@ -87,6 +96,18 @@ std::vector<Technique> parse_techniques(const std::vector<std::string>& names,
 // its folder is missing; `flag` names the flag in the message.
 void check_output_path(const std::string& output, const std::string& extension,
                        const std::string& flag, const ProtectedInputs& inputs);
+
+// --material and --height-map as given on `app`'s command line, in order: each height map belongs
+// to the --material just before it ("" for a material without one). Throws naming the height map
+// when no --material comes before it or its material already has one.
+std::vector<std::pair<std::string, std::string>> paired_height_maps(
+    const CLI::App& app, const std::vector<std::string>& materials,
+    const std::vector<std::string>& height_maps);
+
+// --height-channel, --height-midlevel and --height-scale into `reading` (render's, gallery's and
+// compare's own material files' flags).
+void add_height_reading_flags(CLI::App& app, HeightReading& reading,
+                              std::vector<CLI::Option*>& options);
 
 // A 0-or-1 flag's value (--pixel-depth-offset): true for 1; throws Error
 // "<flag>: expected 0 or 1, got N" for anything else.

@@ -34,6 +34,7 @@ struct CompareFlags {
     std::map<std::string, std::string> axis_values;        // --layers, --iterations: by axis name
     std::vector<std::string> material_files, height_maps;  // --material, --height-map: repeated
     bool depth_map = false;
+    HeightReading height_reading;   // --height-channel, --height-midlevel, --height-scale
     const CLI::App* app = nullptr;  // for the order of --material and --height-map
     int material_size = 0;
     float depth_scale = 0.0f;
@@ -125,26 +126,21 @@ std::vector<ShadowMethod> parse_shadow_methods(const std::string& text) {
 // just before it.
 std::vector<MaterialSource> material_files(const CompareFlags& f) {
     std::vector<MaterialSource> files;
-    std::size_t albedo = 0;
-    std::size_t height = 0;
-    for (const CLI::Option* o : f.app->parse_order()) {
-        if (o->get_name() == "--material") {
-            MaterialSource m;
-            m.albedo = f.material_files[albedo++];
-            m.height_is_depth = f.depth_map;
-            files.push_back(m);
-        } else if (o->get_name() == "--height-map") {
-            const std::string& file = f.height_maps[height++];
-            if (files.empty() || !files.back().height.empty()) {
-                throw Error("--height-map '" + file +
-                            "': expected it right after the --material FILE it belongs to, "
-                            "one per material");
-            }
-            files.back().height = file;
-        }
+    for (const auto& [albedo, height] :
+         paired_height_maps(*f.app, f.material_files, f.height_maps)) {
+        MaterialSource m;
+        m.albedo = albedo;
+        m.height = height;
+        m.reading = f.height_reading;
+        m.reading.is_depth = f.depth_map;
+        files.push_back(m);
     }
-    if (f.depth_map && files.empty()) {
-        throw Error("--depth-map applies to the height data of --material FILE, and none is given");
+    for (const char* flag :
+         {"--depth-map", "--height-channel", "--height-midlevel", "--height-scale"}) {
+        if (f.has(flag) && files.empty()) {
+            throw Error(std::string(flag) +
+                        " applies to the height data of --material FILE, and none is given");
+        }
     }
     return files;
 }
@@ -269,16 +265,21 @@ Action add_compare_command(CLI::App& app) {
     add(compare->add_option(
         "--materials", flags->materials,
         "Built-in materials" + defaults([&](const SweepSpec& s) { return list(s.materials); })));
-    add(compare->add_option("--material", flags->material_files,
-                            "Your own material, repeatable: an image file, RGBA with height in A, "
-                            "or albedo with the --height-map after it; named by the file's stem, "
-                            "measured after --materials (and instead of the preset's built-ins "
-                            "when --materials is not given)"));
-    add(compare->add_option("--height-map", flags->height_maps,
-                            "Height image (grey, 8/16-bit PNG or EXR) of the --material FILE just "
-                            "before it"));
+    add(compare
+            ->add_option("--material", flags->material_files,
+                         "Your own material, repeatable: an image file, RGBA with height in A, "
+                         "or albedo with the --height-map after it; named by the file's stem, "
+                         "measured after --materials (and instead of the preset's built-ins "
+                         "when --materials is not given)")
+            ->allow_extra_args(false));
+    add(compare
+            ->add_option("--height-map", flags->height_maps,
+                         "Height image (grey, 8/16-bit PNG or EXR) of the --material FILE just "
+                         "before it")
+            ->allow_extra_args(false));
     add(compare->add_flag("--depth-map", flags->depth_map,
                           "The --material files' height data stores depth: D = 1 - value"));
+    add_height_reading_flags(*compare, flags->height_reading, flags->options);
     add(compare->add_option("--meshes", flags->meshes, "Meshes" + defaults([&](const SweepSpec& s) {
                                                            return list(s.meshes);
                                                        })));

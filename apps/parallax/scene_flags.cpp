@@ -54,6 +54,16 @@ std::string owners_of(const std::string& method) {
     return owners;
 }
 
+// --uv-tiling U or U,V (validate() checks the ranges).
+glm::vec2 parse_uv_tiling(const std::string& text) {
+    const std::optional<std::vector<float>> values = try_parse_floats(text);
+    if (!values || values->empty() || values->size() > 2) {
+        throw Error("--uv-tiling: expected U or U,V (repeats along u and along v), got '" + text +
+                    "'");
+    }
+    return values->size() == 1 ? glm::vec2(values->front()) : glm::vec2((*values)[0], (*values)[1]);
+}
+
 std::string builtin_material_list() {
     std::string list;
     for (const std::string& name : builtin_material_names()) {
@@ -86,15 +96,65 @@ void add_parameter_flags(CLI::App& app, SceneFlags& flags) {
 
 void SceneFlags::add_material_to(CLI::App& app) {
     const auto add = [&](CLI::Option* o) { options.push_back(o); };
-    add(app.add_option("--material", material,
+    command = &app;
+    const std::string several = several_materials
+                                    ? "; repeatable, each rendered in turn (default: bricks)"
+                                    : " (default: bricks)";
+    // One value per flag, so that the flags' order pairs each height map with its material.
+    add(app.add_option("--material", materials,
                        "Built-in material (" + builtin_material_list() +
-                           ") or an image file: RGBA with height in A, or albedo with --height-map")
-            ->capture_default_str());
-    add(app.add_option("--height-map", height_map,
-                       "Height image (grey, 8/16-bit PNG or EXR) for --material FILE"));
+                           ") or an image file: RGBA with height in A, or albedo with the "
+                           "--height-map after it" +
+                           several)
+            ->allow_extra_args(false));
+    add(app.add_option("--height-map", height_maps,
+                       "Height image (grey, 8/16-bit PNG or EXR) of the --material FILE just "
+                       "before it")
+            ->allow_extra_args(false));
     add(app.add_flag("--depth-map", depth_map, "The height data stores depth: D = 1 - value"));
+    add_height_reading_flags(app, height_reading, options);
     add(app.add_option("--material-size", material_size, "Texels per side of a built-in material")
             ->capture_default_str());
+}
+
+std::vector<std::pair<std::string, std::string>> paired_height_maps(
+    const CLI::App& app, const std::vector<std::string>& materials,
+    const std::vector<std::string>& height_maps) {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    std::size_t material = 0;
+    std::size_t height = 0;
+    for (const CLI::Option* o : app.parse_order()) {
+        if (o->get_name() == "--material") {
+            pairs.emplace_back(materials.at(material++), "");
+        } else if (o->get_name() == "--height-map") {
+            const std::string& file = height_maps.at(height++);
+            if (pairs.empty() || !pairs.back().second.empty()) {
+                throw Error("--height-map '" + file +
+                            "': expected it right after the --material FILE it belongs to, "
+                            "one per material");
+            }
+            pairs.back().second = file;
+        }
+    }
+    return pairs;
+}
+
+void add_height_reading_flags(CLI::App& app, HeightReading& reading,
+                              std::vector<CLI::Option*>& options) {
+    options.push_back(app.add_option(
+        "--height-channel", reading.channel,
+        "The channel that holds the height in --material FILE's height data: an EXR channel's "
+        "name (height, Z, ...), or R, G, B, A (Y for grey) of a PNG (default: the height map's "
+        "first channel, or the material file's alpha)"));
+    options.push_back(app.add_option("--height-midlevel", reading.midlevel,
+                                     "The height value v that lies on the coarse surface "
+                                     "(Blender's Midlevel): D = 1 + scale * (v - midlevel) must "
+                                     "land in [0, 1], the shell lying below the surface")
+                          ->capture_default_str());
+    options.push_back(app.add_option("--height-scale", reading.scale,
+                                     "Scales the heights' distance below --height-midlevel, in "
+                                     "[0.0001, 10000] (the shell's depth is --depth-scale)")
+                          ->capture_default_str());
 }
 
 void SceneFlags::remove_from(CLI::App& app, const std::string& flag) {
@@ -117,7 +177,9 @@ void SceneFlags::add_to(CLI::App& app, bool with_technique) {
             ->capture_default_str());
     add(app.add_option("--segments", segments, "Mesh tessellation")->capture_default_str());
     add(app.add_option("--uv-tiling", uv_tiling,
-                       "Extra uv repeat on top of the mesh's own, in [0.001, 1000]")
+                       "Extra uv repeat on top of the mesh's own: U (both axes) or U,V (u and v "
+                       "apart, e.g. 1,2 for a 512x256 texture's texels to be square), each in "
+                       "[0.001, 1000]")
             ->capture_default_str());
     add(app.add_option("--size", size,
                        "Image size WxH, W and H in [1, 16384]; refused when the frame (96 bytes "
@@ -262,7 +324,12 @@ void check_used(const SceneDescription& s, const SceneOrigin& origin,
 
 }  // namespace
 
-SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const {
+std::size_t SceneFlags::material_count() const {
+    return std::max<std::size_t>(1, materials.size());
+}
+
+SceneDescription SceneFlags::describe(std::span<const Technique> rendered,
+                                      std::size_t index) const {
     SceneDescription s;
     SceneOrigin origin;
     if (!scene_file.empty()) {
@@ -280,38 +347,70 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
         }
         return true;
     };
+    // Several --material of both kinds (gallery): the flags of one kind apply to those of it.
+    bool mixed = false;
     if (has("--material", {"material."})) {
-        if (is_builtin_material(material)) {
-            s.material = MaterialSource{};
-            s.material.builtin = material;
+        if (materials.size() > 1 && !several_materials) {
+            throw Error("--material: given " + std::to_string(materials.size()) +
+                        " times; expected one (gallery and compare take several)");
+        }
+        const std::vector<std::pair<std::string, std::string>> pairs =
+            paired_height_maps(*command, materials, height_maps);
+        mixed = std::any_of(pairs.begin(), pairs.end(),
+                            [](const auto& p) { return is_builtin_material(p.first); }) &&
+                !std::all_of(pairs.begin(), pairs.end(),
+                             [](const auto& p) { return is_builtin_material(p.first); });
+        const auto& [name, height] = pairs.at(index);
+        // A new material: the scene file's height map and reading were for its old one.
+        s.material = MaterialSource{};
+        if (is_builtin_material(name)) {
+            s.material.builtin = name;
         } else {
-            if (!std::filesystem::exists(material)) {
-                throw Error("--material: '" + material + "' is neither a built-in material (" +
+            if (!std::filesystem::exists(name)) {
+                throw Error("--material: '" + name + "' is neither a built-in material (" +
                             builtin_material_list() + ") nor an existing file");
             }
-            s.material.albedo = material;
-            s.material.height.clear();
+            s.material.albedo = name;
         }
-    }
-    if (has("--height-map", {"material.height"})) {
+        if (!height.empty() && s.material.albedo.empty()) {
+            throw Error("--height-map '" + height + "' needs --material FILE (an albedo image), " +
+                        "not the built-in material '" + name + "'");
+        }
+        s.material.height = height;
+    } else if (has("--height-map", {"material.height"})) {
+        // The height map of --scene FILE's material.
+        if (height_maps.size() > 1) {
+            throw Error("--height-map: given " + std::to_string(height_maps.size()) +
+                        " times; expected one per --material FILE");
+        }
         if (s.material.albedo.empty()) {
             throw Error(
                 "--height-map needs --material FILE (an albedo image), not a built-in material");
         }
-        s.material.height = height_map;
+        s.material.height = height_maps.front();
     }
+    const bool file = !s.material.albedo.empty();
     // Each applies to one kind of material only; given for the other it would be ignored.
-    if (has("--depth-map", {"material.height_is_depth"})) {
-        if (s.material.albedo.empty()) {
+    if (has("--depth-map", {"material.height_is_depth"}) && (file || !mixed)) {
+        if (!file) {
             throw Error(
                 "--depth-map applies to the height data of --material FILE, not to the "
                 "built-in material '" +
                 s.material.builtin + "' (its heights are heights)");
         }
-        s.material.height_is_depth = depth_map;
+        s.material.reading.is_depth = depth_map;
     }
-    if (has("--material-size", {"material.builtin_size"})) {
-        if (!s.material.albedo.empty()) {
+    // A built-in material refuses these in validate(), naming the flag.
+    if (file || !mixed) {
+        if (has("--height-channel", {"material.height_channel"}))
+            s.material.reading.channel = height_reading.channel;
+        if (has("--height-midlevel", {"material.height_midlevel"}))
+            s.material.reading.midlevel = height_reading.midlevel;
+        if (has("--height-scale", {"material.height_scale"}))
+            s.material.reading.scale = height_reading.scale;
+    }
+    if (has("--material-size", {"material.builtin_size"}) && (!file || !mixed)) {
+        if (file) {
             throw Error("--material-size sets a built-in material's texels per side; '" +
                         s.material.albedo + "' has its own size");
         }
@@ -324,7 +423,7 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered) const
     if (has("--segments", {"mesh_segments"}))
         s.mesh_segments = segments;
     if (has("--uv-tiling", {"uv_tiling"}))
-        s.uv_tiling = uv_tiling;
+        s.uv_tiling = parse_uv_tiling(uv_tiling);
     if (has("--size", {"size"}))
         std::tie(s.width, s.height) = parse_size(size);
     if (has("--camera", {"camera.yaw", "camera.pitch", "camera.distance"})) {

@@ -32,7 +32,10 @@ vec3 surface_to_tangent(SurfacePoint f, vec3 world_direction) {
 FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint f,
                               TechniqueParams frame_params, ShadingInputs frame_shading,
                               LightParams light, bool shadows) {
-    vec3 view_ts = surface_to_tangent(f, f.to_eye);
+    // The techniques trace in uv space; shading and the seen point's distance take the tangent
+    // frame's directions (they differ only under a tiling that differs per axis).
+    vec3 view_frame = surface_to_tangent(f, f.to_eye);
+    vec3 view_ts = uv_space_direction(view_frame, frame_shading.uv_aspect);
     // Both levels once per pixel, before the search (docs/conventions.md, "Level of detail").
     TechniqueParams p = frame_params;
     vec2 texture_size = vec2(textureSize(material, 0));
@@ -56,25 +59,26 @@ FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint 
     // The seen point lies depth s below the coarse surface's tangent plane along the view ray (s
     // in world units: uv_scale; depth = 1 - D but in a curved shell), i.e. that over cos(view
     // angle) further from the eye.
-    float below = hit.depth * p.depth_scale * f.uv_scale / max(view_ts.z, MIN_VIEW_COSINE);
+    float below = hit.depth * p.depth_scale * f.uv_scale / max(view_frame.z, MIN_VIEW_COSINE);
     vec3 seen = f.position - f.to_eye * below;
     ShadingInputs s = frame_shading;
-    s.view_ts = view_ts;
+    s.view_ts = view_frame;
     s.light_ts = surface_to_tangent(f, light_direction(light, seen));
     s.light_radiance = light_radiance(light, seen);
+    vec3 light_uv = uv_space_direction(s.light_ts, s.uv_aspect);  // the shadow tests' space
     if (shadows) {
         // The horizon map, hard or soft, for any technique; else a disk light's soft shadows for
         // the techniques whose own method is the light march (the same samples); a point light
         // or direction, and the other techniques, their own hard test of the light's centre.
         if (p.horizon_shadows) {
-            r.shadow = horizon_shadow_hidden(baked.horizon, hit, s.light_ts, light.angular_radius,
-                                             p, r.fetches);
+            r.shadow = horizon_shadow_hidden(baked.horizon, hit, light_uv, light.angular_radius, p,
+                                             r.fetches);
         } else if (light.angular_radius > 0.0f && p.soft_shadows) {
-            r.shadow = soft_shadow_hidden(material, hit, s.light_ts, light.angular_radius, p,
-                                          r.fetches);
+            r.shadow =
+                soft_shadow_hidden(material, hit, light_uv, light.angular_radius, p, r.fetches);
         } else {
             r.shadow =
-                technique_in_shadow(material, baked, hit, s.light_ts, p, r.fetches) ? 1.0f : 0.0f;
+                technique_in_shadow(material, baked, hit, light_uv, p, r.fetches) ? 1.0f : 0.0f;
         }
         s.light_visibility = 1.0f - r.shadow;
     }

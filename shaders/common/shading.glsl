@@ -7,7 +7,11 @@ vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s,
     vec3 albedo = vec3(textureLod(material, uv, lod));
     vec3 n = vec3(0.0f, 0.0f, 1.0f);
     if (s.bump) {
-        n = height_field_normal(height_gradient(material, uv, lod, fetches), s.depth_scale);
+        // The height field's normal is uv space's (src/core/uv_tiling.hpp); shading is the
+        // tangent frame's.
+        n = true_normal(height_field_normal(height_gradient(material, uv, lod, fetches),
+                                            s.depth_scale),
+                        s.uv_aspect);
     }
     // The coarse surface hides a light below its own horizon; the soft edge over the last ~6
     // degrees avoids a hard terminator where bumps would otherwise catch grazing light.

@@ -66,6 +66,10 @@ struct ShadingInputs {
     float depth_scale;    // uv units, for the bump normal
     bool bump;            // false: the coarse normal (technique `none`)
     float light_visibility;  // 1: lit; 0: the seen point is in shadow (ambient only)
+    // World length of a u and of a v unit over their geometric mean (src/core/uv_tiling.hpp):
+    // (1, 1) unless the tiling differs per axis. view_ts and light_ts are in the tangent frame;
+    // the techniques trace in uv space (common/view.glsl, uv_space_direction).
+    vec2 uv_aspect;
 };
 
 // The scene's light in world space (src/core/light.hpp fills it in). LIGHT_DIRECTIONAL: vector

@@ -1,5 +1,21 @@
 // View-vector helpers shared by the techniques.
 
+// A unit tangent-frame direction in uv space, where a u unit, a v unit and depth_scale of depth
+// span one world length (src/core/uv_tiling.hpp): the map to world is diag(aspect, 1) there, so
+// a direction maps back by its inverse, renormalised. aspect (1, 1) returns d as it is.
+vec3 uv_space_direction(vec3 d, vec2 aspect) {
+    if (aspect == vec2(1.0f)) {
+        return d;
+    }
+    return normalize(vec3(d.x / aspect.x, d.y / aspect.y, d.z));
+}
+
+// A unit normal of uv space in the tangent frame: normals map by the inverse transpose of
+// diag(aspect, 1), the same diag(1 / aspect, 1) as uv_space_direction's.
+vec3 true_normal(vec3 n, vec2 aspect) {
+    return uv_space_direction(n, aspect);
+}
+
 // The view vector with its cosine kept at or above MIN_VIEW_COSINE, renormalised.
 vec3 safe_view(vec3 view_ts) {
     return normalize(vec3(view_ts.x, view_ts.y, max(view_ts.z, MIN_VIEW_COSINE)));

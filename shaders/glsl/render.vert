@@ -13,7 +13,7 @@ uniform mat3 u_normal_matrix;  // inverse transpose of the model's linear part
 uniform mat4 u_view_projection;
 uniform mat3 u_uv_transform;
 uniform float u_uv_factor;  // world length of a uv unit after the transforms, per unit before
-uniform float u_uv_tiling;  // uv units after the uv transform per unit before
+uniform vec3 u_shape_scale;  // UvTilingTerms::shape_scale (src/core/uv_tiling.hpp)
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -33,6 +33,6 @@ void main() {
     v_bitangent_sign = a_bitangent_sign;
     v_uv = vec2(u_uv_transform * vec3(a_uv, 1.0f));
     v_uv_scale = a_uv_scale * u_uv_factor;
-    v_shape = a_shape / u_uv_tiling;
+    v_shape = a_shape * u_shape_scale;
     v_part = a_part;
 }

@@ -1,5 +1,7 @@
 #include "core/frame_shading.hpp"
 
+#include "core/uv_tiling.hpp"
+
 namespace parallax {
 
 shader::ShadingInputs frame_shading_inputs(const Scene& scene) {
@@ -11,6 +13,7 @@ shader::ShadingInputs frame_shading_inputs(const Scene& scene) {
     s.depth_scale = d.depth_scale;
     s.bump = technique_info(d.technique).bump_normal;
     s.light_visibility = 1.0f;
+    s.uv_aspect = uv_tiling_terms(scene.uv_transform).aspect;
     return s;
 }
 

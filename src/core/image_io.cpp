@@ -522,4 +522,65 @@ std::vector<ExrChannel> load_exr_channels(const std::filesystem::path& path, int
     });
 }
 
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& name : names) {
+        list += (list.empty() ? "" : ", ") + name;
+    }
+    return list;
+}
+
+// The names load_image_channel takes for a PNG's channels, by channel count.
+std::vector<std::string> png_channel_names(int channels) {
+    switch (channels) {
+        case 1:
+            return {"Y"};
+        case 2:
+            return {"Y", "A"};
+        case 3:
+            return {"R", "G", "B"};
+        default:
+            return {"R", "G", "B", "A"};
+    }
+}
+
+}  // namespace
+
+ImageF load_image_channel(const std::filesystem::path& path, const std::string& name) {
+    if (image_file_format(path) == ImageFormat::exr) {
+        return with_exr_file(path, [&](Imf::InputFile& file) {
+            const Imf::ChannelList& list = file.header().channels();
+            if (list.findChannel(name) == nullptr) {
+                std::vector<std::string> names;
+                for (auto it = list.begin(); it != list.end(); ++it) {
+                    names.push_back(it.name());
+                }
+                throw Error("image file " + quoted(path) + " has no channel '" + name +
+                            "' (its OpenEXR channels: " + joined(names) + ")");
+            }
+            const ExrSize size = exr_size(path, file.header());
+            ImageF image(size.width, size.height, 1);
+            read_exr_channels(path, file, size, {name}, image.samples.data());
+            return image;
+        });
+    }
+    const ImageF image = load_image(path);
+    const std::vector<std::string> names = png_channel_names(image.channels);
+    const auto found = std::find(names.begin(), names.end(), name);
+    if (found == names.end()) {
+        throw Error("image file " + quoted(path) + " has no channel '" + name +
+                    "' (a PNG's channels are named " + joined(names) + " here)");
+    }
+    const int channel = int(found - names.begin());
+    ImageF grey(image.width, image.height, 1);
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            grey.at(x, y) = image.at(x, y, channel);
+        }
+    }
+    return grey;
+}
+
 }  // namespace parallax

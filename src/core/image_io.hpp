@@ -24,6 +24,11 @@ ImageFormat image_file_format(const std::filesystem::path& path);
 // Channels as in the file (1 to 4); row 0 is the top of the picture.
 ImageF load_image(const std::filesystem::path& path);
 
+// One channel of an image file, as a 1-channel image, chosen by name: any channel of an OpenEXR
+// file ("height", "displacement.Y"); R, G, B or A of a colour PNG, Y or A of a grey one. Samples
+// as load_image gives them. Throws naming the file and the channels it has when none is `name`.
+ImageF load_image_channel(const std::filesystem::path& path, const std::string& name);
+
 // Writes 1 to 4 channels (grey, grey+alpha, RGB, RGBA) with `bits` 8 or 16 per sample; values
 // are clamped to [0, 1] and rounded to the nearest code. The file appears only when complete.
 void save_png(const std::filesystem::path& path, const ImageF& image, int bits = 8);

@@ -13,6 +13,10 @@ void ProtectedInputs::add(const std::filesystem::path& path) {
     }
 }
 
+void ProtectedInputs::add_all(const ProtectedInputs& other) {
+    inputs_.insert(inputs_.end(), other.inputs_.begin(), other.inputs_.end());
+}
+
 void ProtectedInputs::check(const std::filesystem::path& output, const std::string& flag) const {
     struct stat info {};
     if (::stat(output.c_str(), &info) != 0) {

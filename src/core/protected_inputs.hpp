@@ -14,6 +14,8 @@ class ProtectedInputs {
     // Remembers `path` if it exists now (a missing input cannot be overwritten; reading it
     // fails on its own). Empty paths are ignored, so callers can pass optional flags as they are.
     void add(const std::filesystem::path& path);
+    // Remembers every input `other` remembers (a command that reads several scenes).
+    void add_all(const ProtectedInputs& other);
 
     // Throws parallax::Error naming `flag`, `output` and the input when `output` exists and is
     // one of the inputs.

@@ -27,38 +27,52 @@ ShadowMethod shadow_method_from_name(const std::string& name, const std::string&
     throw Error(where + ": expected own or horizon, got '" + name + "'");
 }
 
+json material_file_json(const MaterialSource& m) {
+    return {{"albedo", m.albedo},
+            {"height", m.height},
+            {"height_is_depth", m.reading.is_depth},
+            {"height_channel", m.reading.channel},
+            {"height_midlevel", m.reading.midlevel},
+            {"height_scale", m.reading.scale}};
+}
+
+std::string material_source_name(const MaterialSource& m) {
+    return m.albedo.empty() ? m.builtin : std::filesystem::path(m.albedo).stem().string();
+}
+
 json scene_to_json(const SceneDescription& s) {
-    json material = {{"builtin", s.material.builtin},
-                     {"builtin_size", s.material.builtin_size},
-                     {"albedo", s.material.albedo},
-                     {"height", s.material.height},
-                     {"height_is_depth", s.material.height_is_depth}};
+    json material = material_file_json(s.material);
+    material["builtin"] = s.material.builtin;
+    material["builtin_size"] = s.material.builtin_size;
     json light = {{"type", s.light.kind == Light::Kind::point ? "point" : "directional"},
                   {"vector", {s.light.vector.x, s.light.vector.y, s.light.vector.z}},
                   {"color", {s.light.color.r, s.light.color.g, s.light.color.b}},
                   {"intensity", s.light.intensity},
                   {"angular_radius", s.light.angular_radius_deg}};
-    json scene = {{"material", material},
-                  {"mesh", s.mesh},
-                  {"mesh_segments", s.mesh_segments},
-                  {"uv_tiling", s.uv_tiling},
-                  {"camera",
-                   {{"yaw", s.camera.yaw_deg},
-                    {"pitch", s.camera.pitch_deg},
-                    {"distance", s.camera.distance},
-                    {"fov_y", s.camera.fov_y_deg},
-                    {"target", {s.camera.target.x, s.camera.target.y, s.camera.target.z}}}},
-                  {"light", light},
-                  {"technique", technique_info(s.technique).name},
-                  {"height_lod", height_lod_info(s.height_lod).name},
-                  {"shadows", s.shadows},
-                  {"shadow_method", shadow_method_name(s.shadow_method)},
-                  {"pixel_depth_offset", s.pixel_depth_offset},
-                  {"size", {s.width, s.height}},
-                  {"shading",
-                   {{"ambient", s.shading.ambient},
-                    {"specular", s.shading.specular},
-                    {"shininess", s.shading.shininess}}}};
+    json scene = {
+        {"material", material},
+        {"mesh", s.mesh},
+        {"mesh_segments", s.mesh_segments},
+        // One number when both axes repeat alike, as before per-axis tiling.
+        {"uv_tiling", s.uv_tiling.x == s.uv_tiling.y ? json(s.uv_tiling.x)
+                                                     : json({s.uv_tiling.x, s.uv_tiling.y})},
+        {"camera",
+         {{"yaw", s.camera.yaw_deg},
+          {"pitch", s.camera.pitch_deg},
+          {"distance", s.camera.distance},
+          {"fov_y", s.camera.fov_y_deg},
+          {"target", {s.camera.target.x, s.camera.target.y, s.camera.target.z}}}},
+        {"light", light},
+        {"technique", technique_info(s.technique).name},
+        {"height_lod", height_lod_info(s.height_lod).name},
+        {"shadows", s.shadows},
+        {"shadow_method", shadow_method_name(s.shadow_method)},
+        {"pixel_depth_offset", s.pixel_depth_offset},
+        {"size", {s.width, s.height}},
+        {"shading",
+         {{"ambient", s.shading.ambient},
+          {"specular", s.shading.specular},
+          {"shininess", s.shading.shininess}}}};
     for (const TechniqueParameter& p : technique_parameters()) {
         // The member's own type: an integer parameter stays a JSON integer.
         std::visit([&](auto member) { scene[p.key] = s.*member; }, p.field.scene);
@@ -109,6 +123,17 @@ class Reader {
         if (found(key)) {
             const std::vector<float> v = numbers(key, 3);
             out = glm::vec3(v[0], v[1], v[2]);
+        }
+    }
+    // A number (both axes) or [u, v].
+    void read_tiling(const char* key, glm::vec2& out) const {
+        if (found(key)) {
+            if (at(key).is_array()) {
+                const std::vector<float> v = numbers(key, 2);
+                out = glm::vec2(v[0], v[1]);
+            } else {
+                out = glm::vec2(number(key, at(key)));
+            }
         }
     }
     // [width, height]
@@ -203,11 +228,14 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
         m.read("builtin_size", s.material.builtin_size);
         m.read("albedo", s.material.albedo);
         m.read("height", s.material.height);
-        m.read("height_is_depth", s.material.height_is_depth);
+        m.read("height_is_depth", s.material.reading.is_depth);
+        m.read("height_channel", s.material.reading.channel);
+        m.read("height_midlevel", s.material.reading.midlevel);
+        m.read("height_scale", s.material.reading.scale);
     }
     r.read("mesh", s.mesh);
     r.read("mesh_segments", s.mesh_segments);
-    r.read("uv_tiling", s.uv_tiling);
+    r.read_tiling("uv_tiling", s.uv_tiling);
     if (r.has("camera")) {
         const Reader c = r.object("camera");
         c.read("yaw", s.camera.yaw_deg);
@@ -309,15 +337,16 @@ Scene build_scene(const SceneDescription& description) {
         if (!m.height.empty()) {
             height = m.height;
         }
-        scene.material = load_material(m.albedo, height, m.height_is_depth);
+        scene.material = load_material(m.albedo, height, m.reading);
     }
     scene.texture =
         make_texture(scene.material.rgba, Wrap::repeat, Filter::linear, MipFilter::linear);
     MeshOptions options;
     options.segments = description.mesh_segments;
     scene.mesh = make_mesh(description.mesh, options);
-    scene.uv_transform = glm::mat3(description.uv_tiling);
-    scene.uv_transform[2][2] = 1.0f;
+    scene.uv_transform = glm::mat3(1.0f);
+    scene.uv_transform[0][0] = description.uv_tiling.x;
+    scene.uv_transform[1][1] = description.uv_tiling.y;
     return scene;
 }
 

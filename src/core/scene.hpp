@@ -29,8 +29,15 @@ struct MaterialSource {
     int builtin_size = 512;          // texels per side of a built-in material
     std::string albedo;              // RGBA file (height in A), or albedo with `height`
     std::string height;              // optional separate height file
-    bool height_is_depth = false;    // the height file stores depth: D = 1 - value
+    HeightReading reading;           // how the files' height data becomes D (channel, remap)
 };
+
+// A material file's keys of the scene JSON ("albedo", "height", "height_is_depth",
+// "height_channel", "height_midlevel", "height_scale"): scene_to_json's material and compare's
+// material_files write the same.
+nlohmann::json material_file_json(const MaterialSource& m);
+// The material's name as Material::name will be: the built-in's, or the albedo file's stem.
+std::string material_source_name(const MaterialSource& m);
 
 // Blinn-Phong constants (shaders/common/shading.glsl), linear RGB.
 struct ShadingSettings {
@@ -53,7 +60,10 @@ struct SceneDescription {
     MaterialSource material;
     std::string mesh = "plane";  // a shape, or several placed ones (core/mesh_parts.hpp)
     int mesh_segments = 64;
-    float uv_tiling = 1.0f;  // uv multiplier on top of the mesh's own tiling
+    // uv repeats along u and along v on top of the mesh's own tiling (core/uv_tiling.hpp: a
+    // tiling that differs per axis stretches the texels, e.g. 1,2 makes a 512x256 texture's
+    // texels square on the plane).
+    glm::vec2 uv_tiling{1.0f};
     OrbitCamera camera;
     Light light;
     Technique technique = Technique::pom;

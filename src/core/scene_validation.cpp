@@ -140,7 +140,23 @@ void check_material(const SceneDescription& s, const Checker& c) {
         c.require(m.height.empty(), "--height-map", "material.height",
                   "no height map with a built-in material (it needs an albedo file)",
                   "'" + m.height + "'");
+        // How a file's height data is read: a built-in material's heights are D already.
+        const HeightReading files;
+        c.require(m.reading.channel.empty(), "--height-channel", "material.height_channel",
+                  "no height channel with a built-in material (it reads a file's)",
+                  "'" + m.reading.channel + "'");
+        c.require(m.reading.midlevel == files.midlevel, "--height-midlevel",
+                  "material.height_midlevel",
+                  "the default 1 with a built-in material (it remaps a file's heights)",
+                  fmt::format("{}", m.reading.midlevel));
+        c.require(m.reading.scale == files.scale, "--height-scale", "material.height_scale",
+                  "the default 1 with a built-in material (it remaps a file's heights)",
+                  fmt::format("{}", m.reading.scale));
     }
+    c.in_range(m.reading.midlevel, -kMaxHeightMidlevel, kMaxHeightMidlevel, "--height-midlevel",
+               "material.height_midlevel", "the value on the coarse surface");
+    c.in_range(m.reading.scale, kMinHeightScale, kMaxHeightScale, "--height-scale",
+               "material.height_scale", "a scale");
 }
 
 void check_camera(const OrbitCamera& camera, const Checker& c) {
@@ -198,7 +214,8 @@ void check_mesh_and_shading(const SceneDescription& s, const Checker& c) {
     }
     c.in_range(s.mesh_segments, kMinSegments, kMaxSegments, "--segments", "mesh_segments",
                "an integer");
-    c.in_range(s.uv_tiling, kMinUvTiling, kMaxUvTiling, "--uv-tiling", "uv_tiling", "a uv repeat");
+    c.in_range(s.uv_tiling.x, kMinUvTiling, kMaxUvTiling, "--uv-tiling", "uv_tiling", "u's repeat");
+    c.in_range(s.uv_tiling.y, kMinUvTiling, kMaxUvTiling, "--uv-tiling", "uv_tiling", "v's repeat");
     c.in_range(s.shading.ambient, 0.0f, 10.0f, "shading.ambient", "shading.ambient",
                "an ambient factor");
     c.in_range(s.shading.specular, 0.0f, 10.0f, "shading.specular", "shading.specular",

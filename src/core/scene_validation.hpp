@@ -39,6 +39,11 @@ inline constexpr float kMaxUvTiling = 1000.0f;
 // Camera target and light vector coordinates: a light position or direction (normalized; only
 // its length must not be 0) squared stays finite in float.
 inline constexpr float kMaxCoordinate = 1.0e4f;
+// --height-midlevel and --height-scale (core/material.hpp, HeightReading): any remap that keeps
+// float precision; load_material then checks that the file's values land in [0, 1].
+inline constexpr float kMaxHeightMidlevel = 1.0e4f;
+inline constexpr float kMinHeightScale = 1.0e-4f;
+inline constexpr float kMaxHeightScale = 1.0e4f;
 // Light colour per channel and intensity, so that the radiance (intensity · colour / d²,
 // d >= MIN_LIGHT_DISTANCE) stays finite.
 inline constexpr float kMaxLightColor = 1000.0f;

@@ -23,6 +23,12 @@ TraceResult trace_technique(sampler2D material, BakedData baked, vec2 uv, vec3 v
 bool technique_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
                          TechniqueParams p, INOUT(int) fetches);
 
+// shaders/common/view.glsl and height.glsl: uv space under a tiling that differs per axis
+// (core/uv_tiling.hpp), and the height field's normal in it.
+vec3 uv_space_direction(vec3 d, vec2 aspect);
+vec3 true_normal(vec3 n, vec2 aspect);
+vec3 height_field_normal(vec2 gradient, float depth_scale);
+
 // shaders/common/curved_shell.glsl.
 float normal_curvature(vec3 shape_ts, vec2 w);
 

@@ -5,6 +5,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/uv_tiling.hpp"
+
 namespace parallax {
 namespace {
 
@@ -14,9 +16,8 @@ std::vector<ScreenTriangle> transform_mesh(const Scene& scene, const glm::mat4& 
     const Mesh& mesh = scene.mesh;
     const glm::mat3 linear(mesh.model);
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
-    // One uv unit after the uv transform spans this much less world than before it.
-    const float uv_tiling = std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
-    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) / uv_tiling;
+    const UvTilingTerms tiling = uv_tiling_terms(scene.uv_transform);
+    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) / tiling.mean;
     std::vector<ScreenTriangle> triangles;
     triangles.reserve(mesh.triangles.size());
     for (int i = 0; i < int(mesh.triangles.size()); ++i) {
@@ -33,7 +34,7 @@ std::vector<ScreenTriangle> transform_mesh(const Scene& scene, const glm::mat4& 
             varyings[k].bitangent_sign = v.bitangent_sign;
             varyings[k].uv_scale = v.uv_scale * uv_factor;
             // Curvature times length is scale-free: the model scale cancels, the tiling not.
-            varyings[k].shape = tangent_shape_operator(v) / uv_tiling;
+            varyings[k].shape = tangent_shape_operator(v) * tiling.shape_scale;
         }
         setup_triangle(clip, varyings, width, height, i, triangles);
     }

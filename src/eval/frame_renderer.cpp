@@ -9,8 +9,8 @@ namespace {
 std::string surface_key(const Scene& scene) {
     const SceneDescription& d = scene.description;
     return std::to_string(scene.material.hash) + "|" + d.mesh + "|" +
-           std::to_string(d.mesh_segments) + "|" + std::to_string(d.uv_tiling) + "|" +
-           std::to_string(d.depth_scale);
+           std::to_string(d.mesh_segments) + "|" + std::to_string(d.uv_tiling.x) + "," +
+           std::to_string(d.uv_tiling.y) + "|" + std::to_string(d.depth_scale);
 }
 
 }  // namespace

@@ -292,7 +292,7 @@ std::vector<SweepMaterial> sweep_materials(const SweepSpec& spec) {
         materials.push_back(m);
     }
     for (const MaterialSource& source : spec.material_files) {
-        materials.push_back({std::filesystem::path(source.albedo).stem().string(), source});
+        materials.push_back({material_source_name(source), source});
     }
     return materials;
 }
@@ -438,8 +438,7 @@ namespace {
 nlohmann::json material_files_json(const SweepSpec& s) {
     nlohmann::json files = nlohmann::json::array();
     for (const MaterialSource& m : s.material_files) {
-        files.push_back(
-            {{"albedo", m.albedo}, {"height", m.height}, {"height_is_depth", m.height_is_depth}});
+        files.push_back(material_file_json(m));
     }
     return files;
 }

@@ -15,6 +15,7 @@
 #include "core/frame_shading.hpp"
 #include "core/shader_sources.hpp"
 #include "core/technique_parameters.hpp"
+#include "core/uv_tiling.hpp"
 #include "gpu/gl_context.hpp"
 #include "gpu/gl_program.hpp"
 #include "gpu/texture_upload.hpp"
@@ -200,14 +201,14 @@ void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set
     const glm::mat3 linear(scene.mesh.model);
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
     // As transform_mesh in src/cpu/coarse_surface.cpp.
-    const float uv_tiling = std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
-    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) / uv_tiling;
+    const UvTilingTerms tiling = uv_tiling_terms(scene.uv_transform);
+    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) / tiling.mean;
     glUniformMatrix4fv(at("u_model"), 1, GL_FALSE, &scene.mesh.model[0][0]);
     glUniformMatrix3fv(at("u_normal_matrix"), 1, GL_FALSE, &normal_matrix[0][0]);
     glUniformMatrix4fv(at("u_view_projection"), 1, GL_FALSE, &view_projection[0][0]);
     glUniformMatrix3fv(at("u_uv_transform"), 1, GL_FALSE, &scene.uv_transform[0][0]);
     glUniform1f(at("u_uv_factor"), uv_factor);
-    glUniform1f(at("u_uv_tiling"), uv_tiling);
+    glUniform3fv(at("u_shape_scale"), 1, &tiling.shape_scale[0]);
     const glm::vec3 eye = d.camera.eye();
     glUniform3fv(at("u_eye"), 1, &eye[0]);
 
@@ -240,6 +241,7 @@ void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set
     glUniform1f(at("u_shading.depth_scale"), s.depth_scale);
     glUniform1i(at("u_shading.bump"), s.bump ? 1 : 0);
     glUniform1f(at("u_shading.light_visibility"), s.light_visibility);
+    glUniform2fv(at("u_shading.uv_aspect"), 1, &s.uv_aspect[0]);
     // render.frag replaces these per fragment, but copying the struct keeps them active: set,
     // as the CPU passes them (zero), so that every active uniform has a value from here.
     glUniform3fv(at("u_shading.view_ts"), 1, &s.view_ts[0]);

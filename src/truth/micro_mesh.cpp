@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/error.hpp"
+#include "core/uv_tiling.hpp"
 #include "truth/crease_walls.hpp"
 
 namespace parallax {
@@ -264,9 +265,8 @@ std::vector<Varyings> world_vertices(const Scene& scene) {
     const Mesh& mesh = scene.mesh;
     const glm::mat3 linear(mesh.model);
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
-    // One uv unit after the uv transform spans this much less world than before it.
-    const float uv_factor = std::cbrt(std::fabs(glm::determinant(linear))) /
-                            std::sqrt(std::fabs(glm::determinant(glm::mat2(scene.uv_transform))));
+    const float uv_factor =
+        std::cbrt(std::fabs(glm::determinant(linear))) / uv_tiling_terms(scene.uv_transform).mean;
     std::vector<Varyings> world(mesh.vertices.size());
     for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
         const Vertex& v = mesh.vertices[k];

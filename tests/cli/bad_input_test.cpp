@@ -68,11 +68,14 @@ TEST_F(BadInput, TruncatedPngNamesIt) {
     EXPECT_NE(r.err.find("cut.png"), std::string::npos) << r.err;
 }
 
-TEST_F(BadInput, AlbedoHeightSizeMismatchNamesBoth) {
-    const CliResult r = fail("--material " + (dir / "albedo.png").string() + " --height-map " +
-                             (dir / "height8.png").string());
-    EXPECT_NE(r.err.find("albedo.png"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("height8.png"), std::string::npos) << r.err;
+// Files of different sizes are enlarged to the larger (docs/materials.md; the values are
+// material_test's): no error, and the sidecar names both files.
+TEST_F(BadInput, AlbedoAndHeightOfDifferentSizesRender) {
+    const CliResult r =
+        run_cli("render --material " + (dir / "albedo.png").string() + " --height-map " +
+                (dir / "height8.png").string() + " --size 32x16 --out " + out());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(testing::read_text(dir / "out.json").find("height8.png"), std::string::npos);
 }
 
 TEST_F(BadInput, ZeroSize) {

@@ -105,6 +105,7 @@ void main() {
     s.shininess = 64.0f;
     s.depth_scale = p.depth_scale;
     s.light_visibility = 1.0f;
+    s.uv_aspect = vec2(1.0f);
     s.bump = )" +
            (info.bump_normal ? "true" : "false") +
            R"(;

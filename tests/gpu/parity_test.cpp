@@ -310,6 +310,32 @@ TEST(GpuParity, PixelDepthOffsetWhereShapesMeet) {
     }
 }
 
+// A tiling that differs per axis (--uv-tiling 1,2: core/uv_tiling.hpp): the trace's uv-space
+// view and light, the shading's normal and the curved shell's shape operator on both sides,
+// with every technique's own shadows and the horizon map's. The same bounds.
+TEST(GpuParity, TilingThatDiffersPerAxis) {
+    for (const std::string mesh : {"plane", "sphere"}) {
+        SceneDescription d = parity_view(mesh, "bricks", 25.0f);
+        d.uv_tiling = glm::vec2(1.0f, 2.0f);
+        d.light.vector = glm::normalize(glm::vec3(-0.5f, 0.25f, 0.6f));
+        Scene scene = build_scene(d);
+        testing::attach_every_small_baked_data(scene);
+        const glm::vec2 texels(scene.texture.levels[0].width, scene.texture.levels[0].height);
+        for (const TechniqueInfo& t : shader_techniques()) {
+            scene.description.technique = t.id;
+            scene.description.shadows = t.shadow_method != nullptr;
+            scene.description.shadow_method = ShadowMethod::own;
+            const std::string where = mesh + "/" + t.name + " --uv-tiling 1,2";
+            expect_parity(parity(render_cpu(scene), gpu().render(scene), texels), where);
+        }
+        scene.description.technique = Technique::pom;
+        scene.description.shadows = true;
+        scene.description.shadow_method = ShadowMethod::horizon;
+        expect_parity(parity(render_cpu(scene), gpu().render(scene), texels),
+                      mesh + "/pom --shadows horizon --uv-tiling 1,2");
+    }
+}
+
 TEST(GpuParity, EveryHeightLodPolicy) {
     for (const std::string mesh : {"plane", "sphere"}) {
         SceneDescription d = parity_view(mesh, "spikes", 15.0f);

@@ -306,6 +306,8 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                             in.depth_scale = s;
                             in.bump = info.bump_normal;
                             in.light_visibility = 1.0f;
+                            // The extreme of --uv-tiling's range (1000 by 0.001) for one light.
+                            in.uv_aspect = light == -v ? vec2(1000.0f, 0.001f) : vec2(1.0f);
                             int fetches = r.fetches;
                             const vec3 c = shade_blinn_phong(sampler2D{&field.texture}, r.uv, p.lod,
                                                              in, fetches);

@@ -192,7 +192,7 @@ TEST(TruthScene, RenderRejectsAnotherSurface) {
     EXPECT_NE(message(deeper).find("depth scale 0.05 (truth) vs 0.1"), std::string::npos)
         << message(deeper);
     Scene tiled = scene;
-    tiled.description.uv_tiling = 2.0f;
+    tiled.description.uv_tiling = glm::vec2(2.0f);
     tiled.uv_transform = glm::mat3(2.0f);
     tiled.uv_transform[2][2] = 1.0f;
     EXPECT_NE(message(tiled).find("uv transform"), std::string::npos) << message(tiled);

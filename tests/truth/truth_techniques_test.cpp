@@ -5,6 +5,7 @@
 // rasterizer's pixels, frames and techniques.
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -53,24 +54,31 @@ SceneDescription plane_view(float yaw, float pitch) {
 }
 
 // D = 0.5 with 8 layers: the height lies exactly on a layer (1 - 4 / 8), so steep's answer is
-// exact too, and pom's last segment ends on the surface.
+// exact too, and pom's last segment ends on the surface. `scene` is that height field.
+void expect_every_intersecting_technique_exact(Scene scene, const std::string& where) {
+    const Frame truth_frame = render_truth(scene, TruthScene(scene));
+    for (const Technique t :
+         {Technique::parallax, Technique::parallax_slope, Technique::steep, Technique::pom}) {
+        scene.description.technique = t;
+        const Agreement a =
+            compare_uv(render_cpu(scene), truth_frame, [](std::size_t) { return true; });
+        EXPECT_GT(a.compared, 1500) << technique_info(t).name;
+        // 0.05 texel (the bound; measured 5e-5): both are exact here, so
+        // only float rounding of two different computations of one point separates them.
+        EXPECT_LT(a.worst_texels, 0.05) << technique_info(t).name << " " << where;
+    }
+}
+
+Scene constant_half_height(float yaw) {
+    SceneDescription d = plane_view(yaw, 35.0f);
+    d.min_layers = d.max_layers = 8;
+    return height_field_scene(d, kSize, [](glm::vec2) { return 0.5f; });
+}
+
 TEST(TruthTechniques, ConstantHeightAgreesWithEveryIntersectingTechnique) {
     for (const float yaw : {30.0f, 200.0f}) {
-        SceneDescription d = plane_view(yaw, 35.0f);
-        d.min_layers = d.max_layers = 8;
-        Scene scene = height_field_scene(d, kSize, [](glm::vec2) { return 0.5f; });
-        const TruthScene truth(scene);
-        const Frame truth_frame = render_truth(scene, truth);
-        for (const Technique t :
-             {Technique::parallax, Technique::parallax_slope, Technique::steep, Technique::pom}) {
-            scene.description.technique = t;
-            const Agreement a =
-                compare_uv(render_cpu(scene), truth_frame, [](std::size_t) { return true; });
-            EXPECT_GT(a.compared, 1500) << technique_info(t).name;
-            // 0.05 texel (the bound; measured 5e-5): both are exact here, so
-            // only float rounding of two different computations of one point separates them.
-            EXPECT_LT(a.worst_texels, 0.05) << technique_info(t).name << " yaw " << yaw;
-        }
+        expect_every_intersecting_technique_exact(constant_half_height(yaw),
+                                                  "yaw " + std::to_string(yaw));
     }
 }
 
@@ -98,6 +106,46 @@ TEST(TruthTechniques, PlanarRampAgreesWithOneParallaxSlopeIteration) {
     EXPECT_GT(a.compared, 300);
     // 0.05 texel (the bound; measured 5e-5): one exact plane intersection each.
     EXPECT_LT(a.worst_texels, 0.05);
+}
+
+// A tiling that differs per axis (core/uv_tiling.hpp) stretches the texels: a u unit spans
+// another world length than a v unit, so the techniques must trace in uv space. Without that the
+// constant height's hit would be off by the view's offset times sqrt(2) - 1 along each axis
+// (many texels at 35 degrees). The same bound as above: both are exact.
+Scene tiled(Scene scene, glm::vec2 tiling) {
+    scene.description.uv_tiling = tiling;
+    scene.uv_transform = glm::mat3(1.0f);
+    scene.uv_transform[0][0] = tiling.x;
+    scene.uv_transform[1][1] = tiling.y;
+    return scene;
+}
+
+TEST(TruthTechniques, TilingThatDiffersPerAxisKeepsTheExactHits) {
+    for (const glm::vec2& tiling : {glm::vec2(1.0f, 2.0f), glm::vec2(2.0f, 1.0f)}) {
+        expect_every_intersecting_technique_exact(
+            tiled(constant_half_height(30.0f), tiling),
+            "tiling " + std::to_string(tiling.x) + "," + std::to_string(tiling.y));
+    }
+    // The ramp D = u along the stretched axes: one parallax-slope iteration still lands on it.
+    for (const glm::vec2& tiling : {glm::vec2(1.0f, 2.0f), glm::vec2(1.0f, 0.5f)}) {
+        SceneDescription d = plane_view(30.0f, 35.0f);
+        d.technique = Technique::parallax_slope;
+        d.iterations = 1;
+        const Scene scene =
+            tiled(height_field_scene(
+                      d, kSize, [](glm::vec2 uv) { return uv.x; }, Wrap::clamp_to_edge),
+                  tiling);
+        const Frame truth_frame = render_truth(scene, TruthScene(scene));
+        Scene coarse_scene = scene;
+        coarse_scene.description.technique = Technique::none;
+        const Frame coarse = render_cpu(coarse_scene);
+        const auto inside = [](float u) { return u > 10.0f / kSize && u < 1.0f - 10.0f / kSize; };
+        const Agreement a = compare_uv(render_cpu(scene), truth_frame, [&](std::size_t i) {
+            return inside(coarse.u[i]) && inside(truth_frame.u[i]);
+        });
+        EXPECT_GT(a.compared, 300) << tiling.y;
+        EXPECT_LT(a.worst_texels, 0.05) << tiling.y;
+    }
 }
 
 }  // namespace

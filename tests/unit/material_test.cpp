@@ -80,8 +80,8 @@ TEST(Material, RgbaFileAndAlbedoHeightPairAgree) {
     save_png(dir / "height.png", height);
     save_png(dir / "combined.png", combine_rgba(albedo, height));
 
-    const Material pair = load_material(dir / "albedo.png", dir / "height.png", false);
-    const Material single = load_material(dir / "combined.png", std::nullopt, false);
+    const Material pair = load_material(dir / "albedo.png", dir / "height.png");
+    const Material single = load_material(dir / "combined.png", std::nullopt);
     EXPECT_EQ(pair.rgba.channels, 4);
     EXPECT_EQ(pair.rgba.samples, single.rgba.samples);
     EXPECT_EQ(pair.hash, single.hash);
@@ -97,7 +97,7 @@ TEST(Material, AlbedoPngIsDecodedFromSrgb) {
     ImageF rgba(1, 1, 4);
     rgba.samples = {128.0f / 255.0f, 0.0f, 1.0f, 128.0f / 255.0f};
     save_png(dir / "m.png", rgba);
-    const Material m = load_material(dir / "m.png", std::nullopt, false);
+    const Material m = load_material(dir / "m.png", std::nullopt);
     EXPECT_NEAR(m.rgba.at(0, 0, 0), 0.2158f, 1e-4f);  // the quoted sRGB reference precision
     EXPECT_EQ(m.rgba.at(0, 0, 1), 0.0f);
     EXPECT_NEAR(m.rgba.at(0, 0, 2), 1.0f, 1e-6f);    // one float rounding of pow
@@ -107,7 +107,7 @@ TEST(Material, AlbedoPngIsDecodedFromSrgb) {
 TEST(Material, ExrAlbedoIsAlreadyLinear) {
     testing::TempDir dir;
     save_exr(dir / "m.exr", 1, 1, {{"R", {0.5f}}, {"G", {0.25f}}, {"B", {0.125f}}, {"A", {0.75f}}});
-    const Material m = load_material(dir / "m.exr", std::nullopt, false);
+    const Material m = load_material(dir / "m.exr", std::nullopt);
     EXPECT_EQ(m.rgba.samples, (std::vector<float>{0.5f, 0.25f, 0.125f, 0.75f}));
 }
 
@@ -115,14 +115,14 @@ TEST(Material, GreyAlbedoIsReplicatedAndColourHeightUsesItsFirstChannel) {
     testing::TempDir dir;
     save_exr(dir / "grey.exr", 1, 1, {{"Y", {0.5f}}});
     save_exr(dir / "height.exr", 1, 1, {{"R", {0.2f}}, {"G", {0.9f}}, {"B", {0.9f}}});
-    const Material m = load_material(dir / "grey.exr", dir / "height.exr", false);
+    const Material m = load_material(dir / "grey.exr", dir / "height.exr");
     EXPECT_EQ(m.rgba.samples, (std::vector<float>{0.5f, 0.5f, 0.5f, 0.2f}));
 }
 
 TEST(Material, GreyAlphaFileHoldsGreyAlbedoAndHeight) {
     testing::TempDir dir;
     save_exr(dir / "m.exr", 1, 1, {{"Y", {0.5f}}, {"A", {0.25f}}});
-    const Material m = load_material(dir / "m.exr", std::nullopt, false);
+    const Material m = load_material(dir / "m.exr", std::nullopt);
     EXPECT_EQ(m.rgba.samples, (std::vector<float>{0.5f, 0.5f, 0.5f, 0.25f}));
 }
 
@@ -132,7 +132,7 @@ TEST(Material, SixteenBitHeightKeepsItsPrecision) {
     height.samples = {1234.0f / 65535.0f, 65000.0f / 65535.0f};
     save_png(dir / "albedo.png", albedo_codes(2, 1));
     save_png(dir / "height.png", height, 16);
-    const Material m = load_material(dir / "albedo.png", dir / "height.png", false);
+    const Material m = load_material(dir / "albedo.png", dir / "height.png");
     EXPECT_EQ(m.rgba.at(0, 0, 3), height.samples[0]);
     EXPECT_EQ(m.rgba.at(1, 0, 3), height.samples[1]);
 }
@@ -142,7 +142,7 @@ TEST(Material, DepthFlagGivesOneMinusValue) {
     const ImageF height = height_codes(4, 3);
     save_png(dir / "albedo.png", albedo_codes(4, 3));
     save_png(dir / "depth.png", height);
-    const Material m = load_material(dir / "albedo.png", dir / "depth.png", true);
+    const Material m = load_material(dir / "albedo.png", dir / "depth.png", {.is_depth = true});
     for (int y = 0; y < 3; ++y) {
         for (int x = 0; x < 4; ++x) {
             EXPECT_EQ(m.rgba.at(x, y, 3), 1.0f - height.at(x, y));
@@ -150,23 +150,106 @@ TEST(Material, DepthFlagGivesOneMinusValue) {
     }
 }
 
-TEST(Material, SizeMismatchNamesBothFilesAndSizes) {
+TEST(Material, FilesOfDifferentSizesAreEnlargedToTheLarger) {
     testing::TempDir dir;
-    save_png(dir / "albedo.png", albedo_codes(4, 3));
-    save_png(dir / "height.png", height_codes(5, 3));
-    const std::string message =
-        error_message([&] { load_material(dir / "albedo.png", dir / "height.png", false); });
-    EXPECT_NE(message.find((dir / "albedo.png").string()), std::string::npos) << message;
-    EXPECT_NE(message.find((dir / "height.png").string()), std::string::npos) << message;
-    EXPECT_NE(message.find("4x3"), std::string::npos) << message;
-    EXPECT_NE(message.find("5x3"), std::string::npos) << message;
+    // A 2x1 albedo (red, blue) and a 4x2 height map: the material is 4x2, the albedo bilinear
+    // with repeat wrap between the texel centres, the height as it is.
+    save_exr(dir / "albedo.exr", 2, 1,
+             {{"R", {1.0f, 0.0f}}, {"G", {0.0f, 0.0f}}, {"B", {0.0f, 1.0f}}});
+    const std::vector<float> heights = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f};
+    save_exr(dir / "height.exr", 4, 2, {{"Y", heights}});
+    const Material m = load_material(dir / "albedo.exr", dir / "height.exr");
+    ASSERT_EQ(m.rgba.width, 4);
+    ASSERT_EQ(m.rgba.height, 2);
+    for (int i = 0; i < 8; ++i) {
+        EXPECT_EQ(m.rgba.at(i % 4, i / 4, 3), heights[std::size_t(i)]) << i;
+    }
+    // Texel centre x + 0.5 of 4 lies at source position (x + 0.5) * 2 / 4 - 0.5: -0.25, 0.25,
+    // 0.75, 1.25, so 0.75 of the way to texel 0 (red) from texel 1 (blue, wrapped), then 0.75
+    // red, 0.25, and 0.25 (a quarter of the way from texel 1 on to texel 0, wrapped again).
+    const float red[] = {0.75f, 0.75f, 0.25f, 0.25f};
+    for (int x = 0; x < 4; ++x) {
+        for (int y = 0; y < 2; ++y) {
+            EXPECT_FLOAT_EQ(m.rgba.at(x, y, 0), red[x]) << x;
+            EXPECT_FLOAT_EQ(m.rgba.at(x, y, 2), 1.0f - red[x]) << x;
+        }
+    }
+}
+
+TEST(Material, HeightChannelIsChosenByName) {
+    testing::TempDir dir;
+    save_exr(dir / "m.exr", 2, 1,
+             {{"R", {0.5f, 0.5f}},
+              {"G", {0.5f, 0.5f}},
+              {"B", {0.5f, 0.5f}},
+              {"height", {0.25f, 0.75f}}});
+    const Material m = load_material(dir / "m.exr", std::nullopt, {.channel = "height"});
+    EXPECT_EQ(m.rgba.at(0, 0, 3), 0.25f);
+    EXPECT_EQ(m.rgba.at(1, 0, 3), 0.75f);
+    // A PNG's channels by letter: G of an RGB height map.
+    ImageF rgb(2, 1, 3);
+    rgb.samples = {0.0f, 0.2f, 0.0f, 1.0f, 0.6f, 1.0f};
+    save_png(dir / "albedo.png", albedo_codes(2, 1));
+    save_png(dir / "rgb.png", rgb, 16);
+    const Material g = load_material(dir / "albedo.png", dir / "rgb.png", {.channel = "G"});
+    EXPECT_NEAR(g.rgba.at(0, 0, 3), 0.2f, 0.5f / 65535.0f);  // half a 16-bit code
+    EXPECT_NEAR(g.rgba.at(1, 0, 3), 0.6f, 0.5f / 65535.0f);
+    // A missing channel names the file and the channels it has.
+    const std::string message = error_message(
+        [&] { load_material(dir / "m.exr", std::nullopt, {.channel = "displacement"}); });
+    EXPECT_NE(message.find("no channel 'displacement'"), std::string::npos) << message;
+    EXPECT_NE(message.find("its OpenEXR channels: B, G, R, height"), std::string::npos)
+        << message;  // OpenEXR keeps them sorted by name
+    const std::string png = error_message(
+        [&] { load_material(dir / "albedo.png", dir / "rgb.png", {.channel = "A"}); });
+    EXPECT_NE(png.find("R, G, B"), std::string::npos) << png;
+}
+
+TEST(Material, MidlevelAndScaleRemapTheHeights) {
+    testing::TempDir dir;
+    // A displacement map around mid-grey: 0.5 on the surface, 0.25 the shell's bottom.
+    save_exr(dir / "albedo.exr", 3, 1, {{"Y", {0.5f, 0.5f, 0.5f}}});
+    save_exr(dir / "height.exr", 3, 1, {{"Y", {0.5f, 0.375f, 0.25f}}});
+    const Material m =
+        load_material(dir / "albedo.exr", dir / "height.exr", {.midlevel = 0.5f, .scale = 4.0f});
+    EXPECT_EQ(m.rgba.at(0, 0, 3), 1.0f);  // exact: 4 * 0.5 + (1 - 2)
+    EXPECT_EQ(m.rgba.at(1, 0, 3), 0.5f);
+    EXPECT_EQ(m.rgba.at(2, 0, 3), 0.0f);
+    // Depth data is inverted first, then remapped: v = 1 - value.
+    save_exr(dir / "depth.exr", 3, 1, {{"Y", {0.5f, 0.625f, 0.75f}}});
+    const Material d = load_material(dir / "albedo.exr", dir / "depth.exr",
+                                     {.is_depth = true, .midlevel = 0.5f, .scale = 4.0f});
+    EXPECT_EQ(d.rgba.samples, m.rgba.samples);
+}
+
+TEST(Material, RemapOutsideTheShellNamesTheValueAndAFit) {
+    testing::TempDir dir;
+    save_exr(dir / "albedo.exr", 3, 1, {{"Y", {0.5f, 0.5f, 0.5f}}});
+    save_exr(dir / "height.exr", 3, 1, {{"Y", {0.5f, 0.75f, 0.25f}}});
+    // 0.75 rises above the surface at midlevel 0.5.
+    const std::string above = error_message(
+        [&] { load_material(dir / "albedo.exr", dir / "height.exr", {.midlevel = 0.5f}); });
+    EXPECT_NE(above.find((dir / "height.exr").string()), std::string::npos) << above;
+    EXPECT_NE(above.find("the value 0.75 at pixel (1, 0)"), std::string::npos) << above;
+    EXPECT_NE(above.find("puts at D = 1.25"), std::string::npos) << above;
+    EXPECT_NE(above.find("--height-midlevel 0.75 --height-scale 2"), std::string::npos) << above;
+    // 0.25 sinks below the shell's bottom at scale 4 from midlevel 0.75: D = 1 - 2 = -1.
+    const std::string below = error_message([&] {
+        load_material(dir / "albedo.exr", dir / "height.exr", {.midlevel = 0.75f, .scale = 4.0f});
+    });
+    EXPECT_NE(below.find("the value 0.25 at pixel (2, 0)"), std::string::npos) << below;
+    // The fit it names loads.
+    const Material fit =
+        load_material(dir / "albedo.exr", dir / "height.exr", {.midlevel = 0.75f, .scale = 2.0f});
+    EXPECT_EQ(fit.rgba.at(1, 0, 3), 1.0f);
+    EXPECT_EQ(fit.rgba.at(2, 0, 3), 0.0f);
 }
 
 TEST(Material, RgbFileWithoutHeightMapIsAnError) {
     testing::TempDir dir;
     save_png(dir / "albedo.png", albedo_codes(4, 3));
     const std::string message =
-        error_message([&] { load_material(dir / "albedo.png", std::nullopt, false); });
+        error_message([&] { load_material(dir / "albedo.png", std::nullopt); });
     EXPECT_NE(message.find((dir / "albedo.png").string()), std::string::npos) << message;
     EXPECT_NE(message.find("has no alpha channel to hold the height; pass --height-map FILE"),
               std::string::npos)
@@ -178,7 +261,7 @@ TEST(Material, HeightOutsideTheUnitRangeIsAnError) {
     save_exr(dir / "albedo.exr", 1, 1, {{"Y", {0.5f}}});
     save_exr(dir / "height.exr", 1, 1, {{"Y", {1.5f}}});
     const std::string message =
-        error_message([&] { load_material(dir / "albedo.exr", dir / "height.exr", false); });
+        error_message([&] { load_material(dir / "albedo.exr", dir / "height.exr"); });
     EXPECT_NE(message.find((dir / "height.exr").string()), std::string::npos) << message;
 }
 

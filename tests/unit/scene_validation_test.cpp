@@ -104,7 +104,7 @@ TEST(SceneValidation, HeightWithoutAlbedoAndTiling) {
     s.material.height = "h.png";
     EXPECT_NE(error_of(s).find("--height-map"), std::string::npos);
     s = SceneDescription{};
-    s.uv_tiling = 1e-30f;
+    s.uv_tiling = glm::vec2(1e-30f);
     EXPECT_NE(error_of(s).find("--uv-tiling"), std::string::npos);
 }
 
