@@ -1,14 +1,34 @@
 #include "bake/bake_cache.hpp"
 
+#include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "bake/file_bytes.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 
 namespace parallax {
+namespace {
+
+// A record bake_cost_file names; unknown when it is missing or not two numbers (a record is a
+// report's number, never a reason to bake again).
+BakeCost read_cost(const std::filesystem::path& record) {
+    BakeCost cost;
+    std::ifstream in(record);
+    double seconds = -1.0;
+    int threads = 0;
+    if (in >> seconds >> threads && seconds >= 0.0 && threads > 0) {
+        cost = {seconds, threads};
+    }
+    return cost;
+}
+
+}  // namespace
 
 std::filesystem::path bake_cache_file(const DataKindInfo& kind, std::uint64_t key) {
     // The XDG base directory spec: XDG_CACHE_HOME if set to an absolute path, else ~/.cache.
@@ -38,6 +58,10 @@ std::filesystem::path material_only_cache_file(DataKind kind, std::uint32_t form
     return bake_cache_file(data_kind_info(kind), fnv1a64(key.bytes.data(), key.bytes.size()));
 }
 
+std::filesystem::path bake_cost_file(const std::filesystem::path& cached) {
+    return cached.string() + ".cost";
+}
+
 std::shared_ptr<const BakedTextures> load_or_bake(const std::filesystem::path& user_file,
                                                   const std::filesystem::path& cached,
                                                   const CachedBake& how, std::FILE* log) {
@@ -46,7 +70,9 @@ std::shared_ptr<const BakedTextures> load_or_bake(const std::filesystem::path& u
     }
     if (std::filesystem::exists(cached)) {
         try {
-            return how.read(cached);
+            std::shared_ptr<BakedTextures> read = how.read(cached);
+            read->cost = read_cost(bake_cost_file(cached));
+            return read;
         } catch (const Error& e) {
             if (log != nullptr) {
                 std::fprintf(log, "parallax: note: %s; baking it again\n", e.what());
@@ -54,7 +80,14 @@ std::shared_ptr<const BakedTextures> load_or_bake(const std::filesystem::path& u
         }
     }
     std::filesystem::create_directories(cached.parent_path());
-    return how.bake(cached);
+    const auto start = std::chrono::steady_clock::now();
+    std::shared_ptr<BakedTextures> baked = how.bake(cached);
+    baked->cost.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    baked->cost.threads = int(std::thread::hardware_concurrency());
+    write_text_atomically(bake_cost_file(cached),
+                          fmt::format("{} {}\n", baked->cost.seconds, baked->cost.threads));
+    return baked;
 }
 
 }  // namespace parallax

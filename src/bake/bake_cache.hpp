@@ -29,13 +29,18 @@ std::filesystem::path material_only_cache_file(DataKind kind, std::uint32_t form
 struct CachedBake {
     // Reads a table file; throws parallax::Error naming it when it cannot be read or does not
     // belong to the scene.
-    std::function<std::shared_ptr<const BakedTextures>(const std::filesystem::path&)> read;
+    std::function<std::shared_ptr<BakedTextures>(const std::filesystem::path&)> read;
     // Bakes the table and writes it (atomically) to the path given.
-    std::function<std::shared_ptr<const BakedTextures>(const std::filesystem::path&)> bake;
+    std::function<std::shared_ptr<BakedTextures>(const std::filesystem::path&)> bake;
 };
 
+// The record of a cache file's bake (BakeCost): `cached` + ".cost", one line "<seconds>
+// <threads>", written when the cache file is baked.
+std::filesystem::path bake_cost_file(const std::filesystem::path& cached);
+
 // `user_file` when not empty (its errors are the caller's), else the cache file `cached`, else
-// a bake into it; notes on `log` (may be null) when a cached file is baked again.
+// a bake into it; notes on `log` (may be null) when a cached file is baked again. The result's
+// cost is the bake's, timed now or read from its record; unknown for `user_file`.
 std::shared_ptr<const BakedTextures> load_or_bake(const std::filesystem::path& user_file,
                                                   const std::filesystem::path& cached,
                                                   const CachedBake& how, std::FILE* log);

@@ -39,14 +39,14 @@ std::shared_ptr<const ConeMapTextures> cone_map_for_scene(DataKind kind, const S
                                                           std::FILE* log) {
     const std::uint64_t hash = scene.material.hash;
     CachedBake how;
-    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
-        return std::make_shared<const ConeMapTextures>(
+    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
+        return std::make_shared<ConeMapTextures>(
             make_cone_map_textures(read_cone_map_file(file, hash, kind).map, hash, kind));
     };
-    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
         const ConeMap map = bake_scene_cone_map(kind, scene, log);
         write_cone_map_file(file, map, hash, /*overwrite=*/true, kind);
-        return std::make_shared<const ConeMapTextures>(make_cone_map_textures(map, hash, kind));
+        return std::make_shared<ConeMapTextures>(make_cone_map_textures(map, hash, kind));
     };
     return std::static_pointer_cast<const ConeMapTextures>(
         load_or_bake(table_file, cone_map_cache_file(kind, scene), how, log));

@@ -42,7 +42,7 @@ std::shared_ptr<const DistanceTextures> distance_for_scene(const Scene& scene,
     const std::uint64_t hash = scene.material.hash;
     const float depth_scale = scene.description.depth_scale;
     CachedBake how;
-    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
         const DistanceFile read = read_distance_file(file, hash);
         // The distance metric scales heights by the depth, so a volume for another depth is
         // wrong, not just scaled.
@@ -53,12 +53,12 @@ std::shared_ptr<const DistanceTextures> distance_for_scene(const Scene& scene,
                             "scene's --depth-scale is {:g} (bake it again with that)",
                             file.string(), read.volume.depth_scale, depth_scale));
         }
-        return std::make_shared<const DistanceTextures>(make_distance_textures(read.volume, hash));
+        return std::make_shared<DistanceTextures>(make_distance_textures(read.volume, hash));
     };
-    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
         const DistanceVolume volume = bake_scene_distance(scene, options, log);
         write_distance_file(file, volume, hash, /*overwrite=*/true);
-        return std::make_shared<const DistanceTextures>(make_distance_textures(volume, hash));
+        return std::make_shared<DistanceTextures>(make_distance_textures(volume, hash));
     };
     return std::static_pointer_cast<const DistanceTextures>(
         load_or_bake(table_file, distance_cache_file(scene, options), how, log));

@@ -36,14 +36,14 @@ std::shared_ptr<const HorizonMapTextures> horizon_map_for_scene(
     std::FILE* log) {
     const std::uint64_t hash = scene.material.hash;
     CachedBake how;
-    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
-        return std::make_shared<const HorizonMapTextures>(
+    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
+        return std::make_shared<HorizonMapTextures>(
             make_horizon_map_textures(read_horizon_map_file(file, hash).map, hash));
     };
-    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
         const HorizonMap map = bake_scene_horizon_map(scene, options, log);
         write_horizon_map_file(file, map, hash, /*overwrite=*/true);
-        return std::make_shared<const HorizonMapTextures>(make_horizon_map_textures(map, hash));
+        return std::make_shared<HorizonMapTextures>(make_horizon_map_textures(map, hash));
     };
     return std::static_pointer_cast<const HorizonMapTextures>(
         load_or_bake(table_file, horizon_map_cache_file(scene, options), how, log));

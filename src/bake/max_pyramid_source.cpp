@@ -30,14 +30,14 @@ std::shared_ptr<const MaxPyramidTextures> max_pyramid_for_scene(
     const Scene& scene, const std::filesystem::path& table_file, std::FILE* log) {
     const std::uint64_t hash = scene.material.hash;
     CachedBake how;
-    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
-        return std::make_shared<const MaxPyramidTextures>(
+    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
+        return std::make_shared<MaxPyramidTextures>(
             make_max_pyramid_textures(read_max_pyramid_file(file, hash).pyramid, hash));
     };
-    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
         const MaxPyramid pyramid = bake_scene_max_pyramid(scene, log);
         write_max_pyramid_file(file, pyramid, hash, /*overwrite=*/true);
-        return std::make_shared<const MaxPyramidTextures>(make_max_pyramid_textures(pyramid, hash));
+        return std::make_shared<MaxPyramidTextures>(make_max_pyramid_textures(pyramid, hash));
     };
     return std::static_pointer_cast<const MaxPyramidTextures>(
         load_or_bake(table_file, max_pyramid_cache_file(scene), how, log));

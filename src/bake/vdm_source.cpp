@@ -54,7 +54,7 @@ std::shared_ptr<const VdmTextures> vdm_for_scene(const Scene& scene,
     const std::uint64_t hash = scene.material.hash;
     const float depth_scale = scene.description.depth_scale;
     CachedBake how;
-    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+    how.read = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
         const VdmCompressed table = read_vdm_file(file, hash);
         if (!same_depth_scale(table.layout.depth_scale, depth_scale)) {
             throw Error(
@@ -62,12 +62,12 @@ std::shared_ptr<const VdmTextures> vdm_for_scene(const Scene& scene,
                             "scene's --depth-scale is {:g} (bake it again with that)",
                             file.string(), table.layout.depth_scale, depth_scale));
         }
-        return std::make_shared<const VdmTextures>(make_vdm_textures(table, hash));
+        return std::make_shared<VdmTextures>(make_vdm_textures(table, hash));
     };
-    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<const BakedTextures> {
+    how.bake = [&](const std::filesystem::path& file) -> std::shared_ptr<BakedTextures> {
         const VdmCompressed table = bake_and_compress(scene, options);
         write_vdm_file(file, table, hash, /*overwrite=*/true);
-        return std::make_shared<const VdmTextures>(make_vdm_textures(table, hash));
+        return std::make_shared<VdmTextures>(make_vdm_textures(table, hash));
     };
     const std::filesystem::path cached =
         vdm_cache_path(hash, scene_layout(scene, options), options.compress);

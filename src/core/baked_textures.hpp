@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <variant>
@@ -30,9 +31,18 @@ struct BakedUniform {
     std::variant<int, float> value;
 };
 
+// What the data cost to make: the wall time of its bake on the machine that baked it, with that
+// machine's hardware threads. seconds < 0: unknown (a table file the user gave, or a cache file
+// from before the cache kept the record).
+struct BakeCost {
+    double seconds = -1.0;
+    int threads = 0;
+};
+
 class BakedTextures {
   public:
     virtual ~BakedTextures() = default;
+    BakeCost cost;  // set by load_or_bake (src/bake/bake_cache.hpp)
     virtual DataKind kind() const = 0;
     // The textures, valid while this object lives.
     virtual std::vector<BakedSlot> slots() const = 0;
@@ -46,6 +56,10 @@ class BakedTextures {
 
 // The scene's baked data, one slot per kind (index: DataKind); empty where not loaded.
 using BakedDataSet = std::array<std::shared_ptr<const BakedTextures>, kDataKindCount>;
+
+// The bytes `data`'s textures take on the GPU, as uploaded (TexelStorage: 16, 8 or 1 per texel;
+// a mip chain counts every level).
+std::uint64_t gpu_bytes(const BakedTextures& data);
 
 // The CPU's samplers over every kind present.
 shader::BakedData baked_samplers(const BakedDataSet& baked);

@@ -220,7 +220,7 @@ std::string summary_table(const std::vector<VariantSummary>& summary, Backend ba
       << "<th>mean uv error<br>(texels)</th><th>p95 uv error<br>(texels)</th>"
       << "<th>&gt; 1 texel</th><th>coverage<br>mismatch</th><th>PSNR<br>(dB)</th>"
       << "<th>SSIM</th><th>fetches<br>per pixel</th><th>ms per<br>frame (" << backend_name(backend)
-      << ")</th><th>views</th>"
+      << ")</th><th>baked data<br>(MB on the GPU)</th><th>bake<br>(s, once)</th><th>views</th>"
       << "<th>on the<br>frontier</th></tr></thead>\n<tbody>\n";
     int rank = 0;
     for (const VariantSummary& v : summary) {
@@ -228,10 +228,15 @@ std::string summary_table(const std::vector<VariantSummary>& summary, Backend ba
             "<tr><td>{}</td><td><b>{}</b></td><td>{}</td><td><span class=\"swatch\" "
             "style=\"background:{}\"></span>{:.3f}</td><td>{:.3f}</td><td>{:.1f} %</td>"
             "<td>{:.2f} %</td><td>{:.2f}</td><td>{:.4f}</td><td>{:.1f}</td><td>{:.2f}</td>"
-            "<td>{}</td><td>{}</td></tr>\n",
+            "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             ++rank, html_escape(v.technique), html_escape(v.parameter), hex(heat_color(v.uv_mean)),
             v.uv_mean, v.uv_p95, 100.0 * v.uv_over_1_texel, 100.0 * v.coverage_mismatch,
-            v.color_psnr, v.color_ssim, v.mean_fetches, v.ms, v.views, v.pareto ? "&#10003;" : "");
+            v.color_psnr, v.color_ssim, v.mean_fetches, v.ms,
+            v.baked_mb > 0.0 ? fmt::format("{:.2f}", v.baked_mb) : "&ndash;",
+            v.baked_mb == 0.0      ? "&ndash;"
+            : v.bake_seconds < 0.0 ? "unknown"
+                                   : fmt::format("{:.2f}", v.bake_seconds),
+            v.views, v.pareto ? "&#10003;" : "");
     }
     h << "</tbody></table>\n";
     return h.str();
@@ -525,6 +530,10 @@ std::vector<VariantSummary> summarize(const std::vector<SweepRow>& rows) {
         it->color_ssim += m.color_ssim;
         it->mean_fetches += m.mean_fetches;
         it->ms += 1000.0 * m.wall_seconds;
+        it->baked_mb += double(r.baked_bytes) / 1e6;
+        it->bake_seconds = it->bake_seconds < 0.0 || r.bake_seconds < 0.0
+                               ? -1.0
+                               : it->bake_seconds + r.bake_seconds;
     }
     for (std::size_t i = 0; i < summary.size(); ++i) {
         VariantSummary& v = summary[i];
@@ -537,6 +546,8 @@ std::vector<VariantSummary> summarize(const std::vector<SweepRow>& rows) {
         v.color_ssim /= v.views;
         v.mean_fetches /= v.views;
         v.ms /= v.views;
+        v.baked_mb /= v.views;
+        v.bake_seconds = v.bake_seconds < 0.0 ? -1.0 : v.bake_seconds / v.views;
     }
     for (VariantSummary& v : summary) {
         v.pareto = std::none_of(summary.begin(), summary.end(), [&](const VariantSummary& o) {
@@ -558,18 +569,19 @@ std::string results_csv(const std::vector<SweepRow>& rows) {
         "uv_max,uv_over_1_texel,coverage_mismatch,color_rmse,color_psnr,color_ssim,"
         "shadow_mismatch,part_mismatch,mean_fetches,max_fetches,backend,wall_seconds,image,truth_"
         "image,"
-        "heatmap_image,truth_spp\n";
+        "heatmap_image,truth_spp,baked_bytes,bake_seconds\n";
     for (const SweepRow& r : rows) {
         const FrameMetrics& m = r.metrics;
         csv += fmt::format(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             csv_field(r.material), csv_field(r.mesh), r.elevation, csv_field(r.technique),
             csv_field(r.parameter), csv_field(r.height_lod), m.compared_pixels, m.uv_mean, m.uv_p95,
             m.uv_p99, m.uv_max, m.uv_over_1_texel, m.coverage_mismatch, m.color_rmse, m.color_psnr,
             m.color_ssim, m.shadow_mismatch, m.part_mismatch, m.mean_fetches, m.max_fetches,
             csv_field(r.backend), m.wall_seconds, csv_field("report/images/" + r.image),
             csv_field("report/images/" + r.truth_image),
-            csv_field("report/images/" + r.heatmap_image), r.truth_spp);
+            csv_field("report/images/" + r.heatmap_image), r.truth_spp, r.baked_bytes,
+            r.bake_seconds);
     }
     return csv;
 }
@@ -597,6 +609,8 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
                         {"height_lod", r.height_lod},
                         {"backend", r.backend},
                         {"truth_spp", r.truth_spp},
+                        {"baked_bytes", r.baked_bytes},
+                        {"bake_seconds", r.bake_seconds},
                         {"metrics", metrics_json(r.metrics)},
                         {"images",
                          {{"technique", "report/images/" + r.image},
@@ -617,6 +631,8 @@ nlohmann::json results_json(const SweepSpec& spec, const SweepResult& result) {
                            {"color_ssim", v.color_ssim},
                            {"mean_fetches", v.mean_fetches},
                            {"ms", v.ms},
+                           {"baked_mb", v.baked_mb},
+                           {"bake_seconds", v.bake_seconds},
                            {"pareto", v.pareto}});
     }
     nlohmann::json animations = nlohmann::json::array();
@@ -686,6 +702,10 @@ std::string report_html(const SweepSpec& spec, const SweepResult& result) {
              spec.backend == Backend::gpu ? " (ms per frame: the draw, uploads and the read-back)"
                                           : "",
              spec.truth_spp, spec.truth_spp, spec.truth_spp)
+      << "<p>Baked data: the bytes of the textures the variant reads beyond the material "
+      << "itself (which every technique reads: RGBA32F, 5.6 MB at 512&sup2; with its mips), as "
+      << "the GPU holds them; bake: the wall time of its bakes on the machine that baked them "
+      << "(the cache keeps it; unknown for a table file given), once per material.</p>\n"
       << summary_table(summary, spec.backend)
       << "<h2 id=\"breakdown\">By elevation, mesh and material</h2>\n<p>Mean uv error "
       << "(texels) of each technique's best variant over the whole sweep, restricted to one "

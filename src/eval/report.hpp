@@ -35,7 +35,9 @@ struct VariantSummary {
     double color_ssim = 0.0;
     double mean_fetches = 0.0;
     double ms = 0.0;
-    bool pareto = false;  // no other variant has both fewer fetches and less uv error
+    double baked_mb = 0.0;      // SweepRow::baked_bytes / 1e6, mean over the views
+    double bake_seconds = 0.0;  // SweepRow::bake_seconds, mean; < 0: unknown in some view
+    bool pareto = false;        // no other variant has both fewer fetches and less uv error
 };
 
 // Sorted by mean uv error, best first.

@@ -157,6 +157,21 @@ std::string file_safe(std::string name) {
     return name;
 }
 
+// SweepRow::baked_bytes and bake_seconds of the variant the scene describes now.
+void add_baked_cost(const Scene& scene, SweepRow& row) {
+    const DataKinds kinds = scene_data_kinds(scene.description);
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        const std::shared_ptr<const BakedTextures>& data = scene.baked[std::size_t(kind.id)];
+        if ((kinds & data_kind_bit(kind.id)) == 0 || !data) {
+            continue;
+        }
+        row.baked_bytes += gpu_bytes(*data);
+        row.bake_seconds = data->cost.seconds < 0.0 || row.bake_seconds < 0.0
+                               ? -1.0
+                               : row.bake_seconds + data->cost.seconds;
+    }
+}
+
 std::string view_stem(const std::string& material, const std::string& mesh, float elevation) {
     return fmt::format("{}_{}_e{:g}", file_safe(material), file_safe(mesh), elevation);
 }
@@ -662,6 +677,7 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
                         v.shadows ? shadowed_truth_image : truth_image,
                         stem + "_" + variant_stem(v) + "_heat.png",
                         spec.truth_spp};
+                    add_baked_cost(scene, row);
                     save_png(image_dir / row.image, color_for_display(frame));
                     save_png(image_dir / row.heatmap_image, uv_error_heatmap(errors));
                     result.rows.push_back(std::move(row));

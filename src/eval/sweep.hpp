@@ -134,6 +134,11 @@ struct SweepRow {
     std::string truth_image;  // with shadows for a "shadows" variant
     std::string heatmap_image;
     int truth_spp = 1;  // SweepSpec::truth_spp of the truth frame the colour was compared with
+    // The baked data the variant reads (scene_data_kinds): its bytes on the GPU (gpu_bytes) and
+    // its bakes' wall seconds, summed over kinds (BakeCost); 0 and 0 when it reads none,
+    // seconds < 0 when any bake's time is unknown (a table file given).
+    std::uint64_t baked_bytes = 0;
+    double bake_seconds = 0.0;
 };
 
 // An orbit animation of the showcase scene, a file in the report's anim/ folder.

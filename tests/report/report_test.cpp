@@ -112,14 +112,16 @@ TEST_F(CompareReport, CsvHasHeaderAndOneRowPerFrame) {
     // none fetches no heights: no policy; pom's is the default, not named in its parameter.
     EXPECT_EQ(lines[1].rfind("bricks,plane,30,none,,,", 0), 0u) << lines[1];
     EXPECT_EQ(lines[2].rfind("bricks,plane,30,pom,layers=8,level0,", 0), 0u) << lines[2];
-    // The truth's rays per pixel (per axis) close every row.
+    // The truth's rays per pixel (per axis), then the baked data's bytes and bake seconds: 0 and
+    // 0 for none and pom, which read none.
     const auto ends_with = [](const std::string& text, const std::string& tail) {
         return text.size() >= tail.size() &&
                text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
     };
-    EXPECT_TRUE(ends_with(lines[0], ",heatmap_image,truth_spp")) << lines[0];
-    EXPECT_TRUE(ends_with(lines[1], ".png,2")) << lines[1];
-    EXPECT_TRUE(ends_with(lines[2], ".png,2")) << lines[2];
+    EXPECT_TRUE(ends_with(lines[0], ",heatmap_image,truth_spp,baked_bytes,bake_seconds"))
+        << lines[0];
+    EXPECT_TRUE(ends_with(lines[1], ".png,2,0,0")) << lines[1];
+    EXPECT_TRUE(ends_with(lines[2], ".png,2,0,0")) << lines[2];
     // pom's own shadow test (march), against the truth with shadow rays.
     EXPECT_EQ(lines[3].rfind("bricks,plane,30,pom,shadows,level0,", 0), 0u) << lines[3];
 }
