@@ -40,6 +40,7 @@ struct CompareFlags {
     float depth_scale = 0.0f;
     float yaw = 0.0f;
     float distance = 0.0f;
+    std::string camera;  // render's --camera yaw,pitch,distance: one view
     float light_radius = 0.0f;
     int pixel_depth_offset = 1;
     int animation_frames = 0;
@@ -186,6 +187,27 @@ SweepSpec describe(const CompareFlags& f) {
         s.yaw = f.yaw;
     if (f.has("--distance"))
         s.distance = f.distance;
+    if (f.has("--camera")) {
+        // render's view as a sweep of one elevation, so a rendered view can be measured as
+        // given; the flags it replaces would say the same twice.
+        for (const char* flag : {"--yaw", "--distance", "--elevations"}) {
+            if (f.has(flag)) {
+                throw Error(std::string("--camera sets yaw, pitch (the one elevation) and "
+                                        "distance; ") +
+                            flag + " is one of them, expected either");
+            }
+        }
+        const OrbitCamera camera = parse_orbit_camera(f.camera);
+        if (!(camera.pitch_deg > 0.0f)) {
+            throw Error(
+                fmt::format("--camera: compare measures views from above the surface: "
+                            "expected pitch in (0, 90] degrees, got {:g}",
+                            camera.pitch_deg));
+        }
+        s.yaw = camera.yaw_deg;
+        s.elevations = {camera.pitch_deg};
+        s.distance = camera.distance;
+    }
     if (f.has("--light-radius"))
         s.light_radius = f.light_radius;
     if (f.has("--pixel-depth-offset"))
@@ -332,6 +354,10 @@ Action add_compare_command(CLI::App& app) {
                             "Camera distance" + defaults([](const SweepSpec& s) {
                                 return fmt::format("{:g}", s.distance);
                             })));
+    add(compare->add_option("--camera", flags->camera,
+                            "One view as render's --camera yaw,pitch,distance (degrees, degrees "
+                            "above the plane, world units): --yaw, --elevations PITCH and "
+                            "--distance in one flag"));
     add(compare->add_option(
         "--light-radius", flags->light_radius,
         "Angular radius of the light's disk, degrees in [0, 30]: truth's shadow rays sample it "

@@ -113,14 +113,17 @@ TEST(UsageErrors, NoTechniqueParameterIsAcceptedForATechniqueThatIgnoresIt) {
 // The flags several commands share mean one thing, read from each command's --help: `--size` is
 // an image's WxH wherever it appears (bake vdm's table size is --table-size), `--backend`
 // defaults to cpu, `--material-size` sizes a built-in material, `--depth-scale` is uv units, and
-// `--light-radius` is degrees (issue 14, one CLI grammar).
+// `--light-radius` is degrees, `--camera` is yaw,pitch,distance (compare's too: one view), and
+// `--height-channel` names a channel (issue 14, one CLI grammar).
 TEST(UsageErrors, SharedFlagsMeanTheSameInEveryCommand) {
     const std::vector<std::pair<std::string, std::string>> meaning = {
         {"--size", "WxH"},
         {"--backend", "=cpu"},
         {"--material-size", "Texels per side of"},
         {"--depth-scale", "uv units"},
-        {"--light-radius", "degrees"}};
+        {"--light-radius", "degrees"},
+        {"--camera", "yaw,pitch,distance"},
+        {"--height-channel", "channel"}};
     int seen = 0;
     for (const std::string command :
          {"render", "gallery", "compare", "bench", "view", "bake vdm", "bake cone", "bake distance",
