@@ -16,6 +16,7 @@
 #include "view_display.hpp"
 #include "view_panel.hpp"
 #include "view_screenshot.hpp"
+#include "view_truth.hpp"
 #include "view_window.hpp"
 
 namespace parallax::cli {
@@ -26,6 +27,7 @@ struct ViewFlags {
     int frames = 0;
     std::string screenshot;
     std::string window = "1280x720";
+    std::string truth_view = "off";
 };
 
 // Below this window size the panel starts collapsed to its title bar, so the image stays
@@ -69,6 +71,7 @@ void run_viewer(const ViewFlags& flags) {
                           flags.scene.inputs(description));
     }
     ViewSettings settings = initial_view_settings(description);
+    settings.truth_view = truth_view_from_name(flags.truth_view, "--truth-view");
     Scene scene = build_scene(settings.scene);  // input errors before a window opens
     // Baked data (a table file, the cache, or a bake of about a second) when the technique needs
     // it: after a material change or a switch of technique. It stays while the depth slider
@@ -89,6 +92,9 @@ void run_viewer(const ViewFlags& flags) {
     ViewWindow window(width, height, "parallax view");
     GpuRenderer renderer{GpuRenderer::UseCurrentContext{}};
     const ViewDisplay display;
+    TruthSnapshot truth;
+    // --truth-view traces the first view at once; a scripted run waits for it.
+    settings.take_truth = settings.truth_view != TruthView::off;
     const bool start_collapsed = width < kPanelRoomWidth || height < kPanelRoomHeight;
     double gpu_ms = 0.0;
     auto previous = std::chrono::steady_clock::now();
@@ -107,7 +113,7 @@ void run_viewer(const ViewFlags& flags) {
         }
         if (view_panel(settings,
                        {renderer.renderer(), gpu_ms, frame_ms, display.legend_texture(),
-                        background.status(scene)},
+                        background.status(scene), truth.status(scene.description)},
                        start_collapsed)) {
             scene = build_scene(settings.scene);
         }
@@ -118,10 +124,23 @@ void run_viewer(const ViewFlags& flags) {
             scene.description.height = size.y;
             attach(scene);  // nothing to do unless a slot it reads is empty or out of date
             gpu_ms = renderer.draw(scene) * 1e3;
-            display.draw(
-                renderer.targets(),
-                settings.show_fetches ? ViewDisplay::Mode::fetches : ViewDisplay::Mode::color,
-                float(settings.scene.max_layers));
+            if (settings.take_truth || truth_key_pressed(window)) {
+                truth.take(scene);
+                settings.take_truth = false;
+                if (settings.truth_view == TruthView::off) {
+                    settings.truth_view = TruthView::split;  // T shows what it asked for
+                }
+            }
+            truth.poll(scripted);
+            ViewDisplay::Mode mode =
+                settings.show_fetches ? ViewDisplay::Mode::fetches : ViewDisplay::Mode::color;
+            if (settings.truth_view != TruthView::off && truth.matches(scene.description)) {
+                mode = settings.truth_view == TruthView::split
+                           ? ViewDisplay::Mode::truth_split
+                           : ViewDisplay::Mode::truth_difference;
+            }
+            display.draw(renderer.targets(), mode, float(settings.scene.max_layers),
+                         truth.texture());
         }
         window.render_ui();
         if (screenshot_key_pressed(window)) {
@@ -154,6 +173,12 @@ Action add_view_command(CLI::App& app) {
                      "Draw this many frames, then exit (0: until the window is closed)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    view->add_option("--truth-view", flags->truth_view,
+                     "Show the ray-traced truth of the view (T or the panel's button traces it): "
+                     "off, split (the technique left of the middle, the truth right of it) or "
+                     "difference (their colour difference as a heat map); given, the first view "
+                     "is traced at once, and a scripted run (--frames, --screenshot) waits for it")
+        ->capture_default_str();
     view->add_option("--screenshot", flags->screenshot,
                      "Before exiting, save the last frame as this PNG (8-bit sRGB, what the "
                      "window shows)");

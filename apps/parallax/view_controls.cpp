@@ -42,6 +42,10 @@ bool screenshot_key_pressed(const ViewWindow& window) {
     return window.key_pressed(GLFW_KEY_F12) || window.key_pressed(GLFW_KEY_P);
 }
 
+bool truth_key_pressed(const ViewWindow& window) {
+    return window.key_pressed(GLFW_KEY_T);
+}
+
 bool close_key_pressed(const ViewWindow& window) {
     return window.key_pressed(GLFW_KEY_ESCAPE);
 }

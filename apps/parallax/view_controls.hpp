@@ -13,6 +13,8 @@ void orbit_with_mouse(OrbitCamera& camera);
 
 // F12 or P went down this frame.
 bool screenshot_key_pressed(const ViewWindow& window);
+// T went down this frame: ray trace the truth of this view (view_truth.hpp).
+bool truth_key_pressed(const ViewWindow& window);
 // Escape went down this frame.
 bool close_key_pressed(const ViewWindow& window);
 

@@ -49,7 +49,8 @@ ViewDisplay::~ViewDisplay() {
     glDeleteProgram(program_);
 }
 
-void ViewDisplay::draw(const GpuRenderer::Targets& targets, Mode mode, float heat_max) const {
+void ViewDisplay::draw(const GpuRenderer::Targets& targets, Mode mode, float heat_max,
+                       unsigned truth) const {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, targets.width, targets.height);
     glDisable(GL_DEPTH_TEST);
@@ -61,6 +62,7 @@ void ViewDisplay::draw(const GpuRenderer::Targets& targets, Mode mode, float hea
     glBindTextureUnit(0, targets.color);
     glBindTextureUnit(1, targets.aov0);
     glBindTextureUnit(2, targets.aov1);
+    glBindTextureUnit(3, truth);
     glBindVertexArray(vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }

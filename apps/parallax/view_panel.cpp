@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "bake/bakers.hpp"
+#include "core/error.hpp"
 #include "core/mesh.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/technique_parameters.hpp"
@@ -202,6 +203,27 @@ ViewSettings initial_view_settings(const SceneDescription& scene) {
     return v;
 }
 
+const char* truth_view_name(TruthView view) {
+    switch (view) {
+        case TruthView::off:
+            return "off";
+        case TruthView::split:
+            return "split";
+        case TruthView::difference:
+            return "difference";
+    }
+    return "off";
+}
+
+TruthView truth_view_from_name(const std::string& name, const std::string& where) {
+    for (const TruthView view : {TruthView::off, TruthView::split, TruthView::difference}) {
+        if (name == truth_view_name(view)) {
+            return view;
+        }
+    }
+    throw Error(where + ": expected off, split or difference, got '" + name + "'");
+}
+
 bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_collapsed) {
     SceneDescription& s = settings.scene;
     ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
@@ -241,6 +263,14 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
     if (settings.show_fetches) {
         fetch_legend(status.legend_texture, s.max_layers);
     }
+    // The truth of this view, ray traced on the CPU (view_truth.hpp).
+    const std::vector<std::string> truth_views = {"off", "side by side", "difference"};
+    int truth = int(settings.truth_view);
+    if (picker("truth", truth_views, truth)) {
+        settings.truth_view = TruthView(truth);
+    }
+    ImGui::SameLine();
+    settings.take_truth = ImGui::Button("ray trace (T)") || settings.take_truth;
     ImGui::PopItemWidth();
 
     ImGui::Separator();
@@ -256,6 +286,9 @@ bool view_panel(ViewSettings& settings, const PanelStatus& status, bool start_co
     if (!status.baking.empty()) {
         ImGui::TextColored(ImVec4(0.98f, 0.55f, 0.04f, 1.0f), "%s; bump meanwhile",
                            status.baking.c_str());
+    }
+    if (!status.truth.empty() && settings.truth_view != TruthView::off) {
+        ImGui::TextColored(ImVec4(0.98f, 0.55f, 0.04f, 1.0f), "%s", status.truth.c_str());
     }
     ImGui::TextUnformatted(status.renderer.c_str());
     ImGui::PopTextWrapPos();

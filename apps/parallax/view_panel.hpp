@@ -10,6 +10,13 @@
 
 namespace parallax::cli {
 
+// --truth-view and the panel's picker: the technique alone, beside the truth (the technique left
+// of the middle, the truth right of it), or their colour difference as a heat map.
+enum class TruthView { off, split, difference };
+// "off", "split", "difference"; and back (Error naming `where` for any other name).
+const char* truth_view_name(TruthView view);
+TruthView truth_view_from_name(const std::string& name, const std::string& where);
+
 struct ViewSettings {
     SceneDescription scene;  // the renderer draws this every frame (its size follows the window)
     // The material picker: the built-in materials, then the scene's material file if it has one.
@@ -22,6 +29,10 @@ struct ViewSettings {
     float light_azimuth_deg = 0.0f;
     float light_elevation_deg = 0.0f;
     bool show_fetches = false;  // the debug view: technique fetches per pixel as a heat map
+    // The truth snapshot (view_truth.hpp): how to show it while it matches the view, and a
+    // request from the panel's button to ray trace this view (the viewer clears it).
+    TruthView truth_view = TruthView::off;
+    bool take_truth = false;
 };
 
 // The mesh picker's shapes that meet, besides the built-ins.
@@ -41,6 +52,7 @@ struct PanelStatus {
     double frame_ms;              // wall time of the last frame, panel and display included
     unsigned legend_texture;      // ViewDisplay::legend_texture()
     std::string baking;           // BackgroundBake::status(): what bump stands in for, or ""
+    std::string truth;            // TruthSnapshot::status(), or ""
 };
 
 // Builds the panel for this frame and applies its edits to `settings`. Returns true when the

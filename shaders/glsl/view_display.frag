@@ -1,16 +1,23 @@
 #version 450 core
 // Viewer glue (GLSL only, apps/parallax/view_display.cpp): shows the GPU renderer's targets in
 // the window, texel for texel (the targets have the window's size): the linear colour encoded to
-// sRGB, or the technique's texture fetches per pixel as a heat map. The window's framebuffer is
-// not sRGB, so what is written here is what the screen and a screenshot show.
+// sRGB, the technique's texture fetches per pixel as a heat map, or the colour beside the truth
+// snapshot's (apps/parallax/view_truth.hpp). The window's framebuffer is not sRGB, so what is
+// written here is what the screen and a screenshot show.
 layout(binding = 0) uniform sampler2D u_color;  // linear RGB
 layout(binding = 1) uniform sampler2D u_aov0;   // u, v, depth, mask
 layout(binding = 2) uniform sampler2D u_aov1;   // technique fetches, shadow, shading fetches
+layout(binding = 3) uniform sampler2D u_truth;  // linear RGB of the truth snapshot
 
 // The values of ViewDisplay::Mode.
 const int MODE_COLOR = 0;
 const int MODE_FETCHES = 1;
 const int MODE_LEGEND = 2;  // the heat map's colour bar, 0 at the left to u_heat_max at the right
+const int MODE_TRUTH_SPLIT = 3;       // the technique left of the middle, the truth right of it
+const int MODE_TRUTH_DIFFERENCE = 4;  // |technique - truth| of the displayed colour, as a heat map
+// The display codes of colour difference at the bright end of MODE_TRUTH_DIFFERENCE's heat map:
+// a quarter of full scale, so a step of a few codes shows.
+const float DIFFERENCE_FULL_SCALE = 0.25f;
 
 uniform int u_mode;
 uniform float u_heat_max;   // fetches shown at the bright end of the heat map
@@ -52,5 +59,19 @@ void main() {
                        1.0f);
         return;
     }
-    o_color = vec4(linear_to_srgb(texelFetch(u_color, pixel, 0).rgb), 1.0f);
+    vec3 technique = linear_to_srgb(texelFetch(u_color, pixel, 0).rgb);
+    if (u_mode == MODE_TRUTH_SPLIT) {
+        int middle = textureSize(u_color, 0).x / 2;
+        vec3 truth = linear_to_srgb(texelFetch(u_truth, pixel, 0).rgb);
+        // One column of white between them.
+        o_color = vec4(pixel.x == middle ? vec3(1.0f) : pixel.x < middle ? technique : truth,
+                       1.0f);
+        return;
+    }
+    if (u_mode == MODE_TRUTH_DIFFERENCE) {
+        vec3 d = abs(technique - linear_to_srgb(texelFetch(u_truth, pixel, 0).rgb));
+        o_color = vec4(inferno((d.r + d.g + d.b) / (3.0f * DIFFERENCE_FULL_SCALE)), 1.0f);
+        return;
+    }
+    o_color = vec4(technique, 1.0f);
 }

@@ -38,6 +38,7 @@ namespace {
 
 using testing::CliResult;
 using testing::read_text;
+using testing::run_cli;
 using testing::TempDir;
 
 constexpr int kWidth = 320;
@@ -218,6 +219,58 @@ TEST(View, DrawsVdmFromItsTable) {
     ASSERT_EQ(bump.exit_code, 0) << bump.err;
     EXPECT_GT(changed_fraction(load_image(dir / "vdm.png"), load_image(dir / "bump.png")),
               kMinChanged);
+}
+
+// The share of pixels in columns [x0, x1), below the panel, where `a` and `b` differ by more
+// than `codes` in some channel.
+double differing_share(const ImageF& a, const ImageF& b, int x0, int x1, int codes) {
+    int differing = 0;
+    for (int y = kPanelRows; y < a.height; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            int most = 0;
+            for (int c = 0; c < 3; ++c) {
+                most = std::max(most, std::abs(code(a.at(x, y, c)) - code(b.at(x, y, c))));
+            }
+            differing += most > codes;
+        }
+    }
+    return double(differing) / double((x1 - x0) * (a.height - kPanelRows));
+}
+
+// The truth snapshot (issue 14, item 5): --truth-view split shows the technique left of the
+// middle and the truth, ray traced on the CPU, right of it. Left: pom's own picture exactly (the
+// same GPU draw). Right: `render --technique truth` of the same view, within 2 codes (the same
+// shading, the sRGB encode in GLSL against C++) on all but 1 % of the pixels (bilinear albedo
+// at the GPU's 8-bit filter weights). difference: both background, so the heat map's black
+// where nothing differs, and not the split picture.
+TEST(View, TruthSnapshotBesideTheTechnique) {
+    ASSERT_TRUE(xvfb_available());
+    TempDir dir;
+    const std::string scene = "--technique pom --material-size 64 ";
+    const CliResult split = view_under_xvfb(dir / "split.png", scene + "--truth-view split");
+    ASSERT_EQ(split.exit_code, 0) << split.err;
+    const CliResult pom = view_under_xvfb(dir / "pom.png", scene);
+    ASSERT_EQ(pom.exit_code, 0) << pom.err;
+    const CliResult truth =
+        run_cli("render --technique truth --material-size 64 --size " + std::to_string(kWidth) +
+                "x" + std::to_string(kHeight) + " --out " + (dir / "truth.png").string());
+    ASSERT_EQ(truth.exit_code, 0) << truth.err;
+    const ImageF a = load_image(dir / "split.png");
+    const ImageF p = load_image(dir / "pom.png");
+    const ImageF t = load_image(dir / "truth.png");
+    const int middle = kWidth / 2;
+    EXPECT_EQ(differing_share(a, p, 0, middle, 0), 0.0);
+    EXPECT_LT(differing_share(a, t, middle + 1, kWidth, 2), 0.01);
+    // The truth half is the truth's, not pom's: they differ where pom's march misses.
+    EXPECT_GT(differing_share(a, p, middle + 1, kWidth, 2), 0.01);
+
+    const CliResult difference =
+        view_under_xvfb(dir / "difference.png", scene + "--truth-view difference");
+    ASSERT_EQ(difference.exit_code, 0) << difference.err;
+    const ImageF d = load_image(dir / "difference.png");
+    EXPECT_LE(code(d.at(kWidth - 1, kHeight - 1, 0)), 1);  // inferno(0) = (0, 0, 4) / 255
+    EXPECT_LE(code(d.at(kWidth - 1, kHeight - 1, 2)), 5);
+    EXPECT_GT(differing_share(d, a, 0, kWidth, kMinChange), kMinChanged);
 }
 
 TEST(View, WithoutADisplayFailsInOneLineNamingIt) {
