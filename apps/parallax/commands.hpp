@@ -25,6 +25,8 @@ struct SceneFlags {
     // (gallery); paired by their order on the command line (paired_height_maps).
     std::vector<std::string> materials;
     std::vector<std::string> height_maps;
+    std::vector<std::string> normal_maps;
+    std::string normal_map_y = "up";
     bool several_materials = false;  // set before add_to
     bool depth_map = false;
     HeightReading height_reading;  // --height-channel, --height-midlevel, --height-scale
@@ -97,12 +99,24 @@ std::vector<Technique> parse_techniques(const std::vector<std::string>& names,
 void check_output_path(const std::string& output, const std::string& extension,
                        const std::string& flag, const ProtectedInputs& inputs);
 
-// --material and --height-map as given on `app`'s command line, in order: each height map belongs
-// to the --material just before it ("" for a material without one). Throws naming the height map
-// when no --material comes before it or its material already has one.
-std::vector<std::pair<std::string, std::string>> paired_height_maps(
-    const CLI::App& app, const std::vector<std::string>& materials,
-    const std::vector<std::string>& height_maps);
+// One --material with the files that belong to it ("" where it has none).
+struct MaterialFiles {
+    std::string material;
+    std::string height_map;
+    std::string normal_map;
+};
+
+// --material, --height-map and --normal-map as given on `app`'s command line, in order: each
+// height map and normal map belongs to the --material just before it. Throws naming the file
+// when no --material comes before it or its material already has one of its kind.
+std::vector<MaterialFiles> paired_material_files(const CLI::App& app,
+                                                 const std::vector<std::string>& materials,
+                                                 const std::vector<std::string>& height_maps,
+                                                 const std::vector<std::string>& normal_maps);
+
+// --normal-map (repeatable where --material is) and --normal-map-y into `files` and `y`.
+void add_normal_map_flags(CLI::App& app, std::vector<std::string>& files, std::string& y,
+                          std::vector<CLI::Option*>& options);
 
 // --height-channel, --height-midlevel and --height-scale into `reading` (render's, gallery's and
 // compare's own material files' flags).

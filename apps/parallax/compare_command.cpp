@@ -31,8 +31,10 @@ namespace fs = std::filesystem;
 struct CompareFlags {
     bool quick = false;
     std::string techniques, materials, meshes, elevations, height_lods, shadow_methods, size;
-    std::map<std::string, std::string> axis_values;        // --layers, --iterations: by axis name
-    std::vector<std::string> material_files, height_maps;  // --material, --height-map: repeated
+    std::map<std::string, std::string> axis_values;  // --layers, --iterations: by axis name
+    // --material, --height-map, --normal-map: repeated
+    std::vector<std::string> material_files, height_maps, normal_maps;
+    std::string normal_map_y = "up";
     bool depth_map = false;
     HeightReading height_reading;   // --height-channel, --height-midlevel, --height-scale
     const CLI::App* app = nullptr;  // for the order of --material and --height-map
@@ -123,18 +125,26 @@ std::vector<ShadowMethod> parse_shadow_methods(const std::string& text) {
     return methods;  // validate() reports a repeated one; an empty list measures no shadows
 }
 
-// --material FILE [--height-map FILE], repeated: each height map belongs to the --material
-// just before it.
+// --material FILE [--height-map FILE] [--normal-map FILE], repeated: each height map and normal
+// map belongs to the --material just before it.
 std::vector<MaterialSource> material_files(const CompareFlags& f) {
     std::vector<MaterialSource> files;
-    for (const auto& [albedo, height] :
-         paired_height_maps(*f.app, f.material_files, f.height_maps)) {
+    for (const MaterialFiles& given :
+         paired_material_files(*f.app, f.material_files, f.height_maps, f.normal_maps)) {
         MaterialSource m;
-        m.albedo = albedo;
-        m.height = height;
+        m.albedo = given.material;
+        m.height = given.height_map;
+        m.normal_map = given.normal_map;
+        m.normal_map_y_down = !m.normal_map.empty() && f.has("--normal-map-y") &&
+                              normal_map_y_from_name(f.normal_map_y, "--normal-map-y");
         m.reading = f.height_reading;
         m.reading.is_depth = f.depth_map;
         files.push_back(m);
+    }
+    if (f.has("--normal-map-y") &&
+        std::none_of(files.begin(), files.end(),
+                     [](const MaterialSource& m) { return !m.normal_map.empty(); })) {
+        throw Error("--normal-map-y applies to the --normal-map files, and none is given");
     }
     for (const char* flag :
          {"--depth-map", "--height-channel", "--height-midlevel", "--height-scale"}) {
@@ -302,6 +312,7 @@ Action add_compare_command(CLI::App& app) {
     add(compare->add_flag("--depth-map", flags->depth_map,
                           "The --material files' height data stores depth: D = 1 - value"));
     add_height_reading_flags(*compare, flags->height_reading, flags->options);
+    add_normal_map_flags(*compare, flags->normal_maps, flags->normal_map_y, flags->options);
     add(compare->add_option("--meshes", flags->meshes, "Meshes" + defaults([&](const SweepSpec& s) {
                                                            return list(s.meshes);
                                                        })));

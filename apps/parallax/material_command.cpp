@@ -5,13 +5,19 @@
 //                      <name>.exr` reads it back bit for bit (the same material hash).
 //   <name>-albedo.png  the albedo, 8-bit sRGB (PNG albedo is read as sRGB, core/material.hpp)
 //   <name>-height.png  the height D, 16-bit grey (`--height-map`)
+//   <name>-normal.png  the heights' own normals at --depth-scale, 16-bit RGB, green along +v
+//                      (`--normal-map`; core/normal_map.hpp, height_normals_rgb)
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "commands.hpp"
 #include "core/color.hpp"
+#include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "core/normal_map.hpp"
 #include "core/output_folder.hpp"
 #include "core/scene.hpp"
 
@@ -21,6 +27,7 @@ namespace {
 struct MaterialExportFlags {
     SceneFlags scene;
     std::string out_dir;
+    float depth_scale = SceneDescription{}.depth_scale;
 };
 
 ImageF albedo_srgb(const ImageF& rgba) {
@@ -68,12 +75,18 @@ Action add_material_command(CLI::App& app) {
     CLI::App* exporter = material->add_subcommand(
         "export",
         "Write a material as files: <name>.exr (linear albedo + height in A, read back exactly), "
-        "<name>-albedo.png (8-bit sRGB) and <name>-height.png (16-bit), for other tools and "
-        "for --material FILE --height-map FILE");
+        "<name>-albedo.png (8-bit sRGB), <name>-height.png (16-bit) and <name>-normal.png (the "
+        "heights' normals, 16-bit), for other tools and for --material FILE --height-map FILE "
+        "--normal-map FILE");
     auto flags = std::make_shared<MaterialExportFlags>();
     flags->scene.add_material_to(*exporter);
     exporter->add_option("--out-dir", flags->out_dir, "Output folder (created if missing)")
         ->required();
+    exporter
+        ->add_option("--depth-scale", flags->depth_scale,
+                     "Shell depth in uv units that <name>-normal.png's normals are for, in (0, "
+                     "1]")
+        ->capture_default_str();
     return [flags] {
         const SceneDescription description = flags->scene.describe();
         OutputFolder folder(flags->out_dir, "material-export", "--out-dir",
@@ -83,7 +96,12 @@ Action add_material_command(CLI::App& app) {
         const std::string exr = m.name + ".exr";
         const std::string albedo = m.name + "-albedo.png";
         const std::string height = m.name + "-height.png";
-        for (const std::string& file : {exr, albedo, height}) {
+        const std::string normal = m.name + "-normal.png";
+        if (!(flags->depth_scale > 0.0f && flags->depth_scale <= 1.0f)) {
+            throw Error(fmt::format("--depth-scale: expected uv units in (0, 1], got {}",
+                                    flags->depth_scale));
+        }
+        for (const std::string& file : {exr, albedo, height, normal}) {
             folder.check_free(file);
         }
         folder.write(exr, [&](const auto& path) {
@@ -91,10 +109,13 @@ Action add_material_command(CLI::App& app) {
         });
         folder.write(albedo, [&](const auto& path) { save_png(path, albedo_srgb(m.rgba), 8); });
         folder.write(height, [&](const auto& path) { save_png(path, height_grey(m.rgba), 16); });
+        folder.write(normal, [&](const auto& path) {
+            save_png(path, height_normals_rgb(m.rgba, flags->depth_scale), 16);
+        });
         folder.commit();
-        std::printf("%s, %d x %d texels -> %s: %s, %s, %s\n", m.name.c_str(), m.rgba.width,
+        std::printf("%s, %d x %d texels -> %s: %s, %s, %s, %s\n", m.name.c_str(), m.rgba.width,
                     m.rgba.height, flags->out_dir.c_str(), exr.c_str(), albedo.c_str(),
-                    height.c_str());
+                    height.c_str(), normal.c_str());
     };
 }
 

@@ -113,30 +113,51 @@ void SceneFlags::add_material_to(CLI::App& app) {
             ->allow_extra_args(false));
     add(app.add_flag("--depth-map", depth_map, "The height data stores depth: D = 1 - value"));
     add_height_reading_flags(app, height_reading, options);
+    add_normal_map_flags(app, normal_maps, normal_map_y, options);
     add(app.add_option("--material-size", material_size, "Texels per side of a built-in material")
             ->capture_default_str());
 }
 
-std::vector<std::pair<std::string, std::string>> paired_height_maps(
-    const CLI::App& app, const std::vector<std::string>& materials,
-    const std::vector<std::string>& height_maps) {
-    std::vector<std::pair<std::string, std::string>> pairs;
+std::vector<MaterialFiles> paired_material_files(const CLI::App& app,
+                                                 const std::vector<std::string>& materials,
+                                                 const std::vector<std::string>& height_maps,
+                                                 const std::vector<std::string>& normal_maps) {
+    std::vector<MaterialFiles> pairs;
     std::size_t material = 0;
     std::size_t height = 0;
+    std::size_t normal = 0;
+    const auto belong = [&](const std::string& flag, const std::string& file,
+                            std::string MaterialFiles::*member) {
+        if (pairs.empty() || !(pairs.back().*member).empty()) {
+            throw Error(flag + " '" + file +
+                        "': expected it right after the --material FILE it belongs to, one per "
+                        "material");
+        }
+        pairs.back().*member = file;
+    };
     for (const CLI::Option* o : app.parse_order()) {
         if (o->get_name() == "--material") {
-            pairs.emplace_back(materials.at(material++), "");
+            pairs.push_back({materials.at(material++), "", ""});
         } else if (o->get_name() == "--height-map") {
-            const std::string& file = height_maps.at(height++);
-            if (pairs.empty() || !pairs.back().second.empty()) {
-                throw Error("--height-map '" + file +
-                            "': expected it right after the --material FILE it belongs to, "
-                            "one per material");
-            }
-            pairs.back().second = file;
+            belong("--height-map", height_maps.at(height++), &MaterialFiles::height_map);
+        } else if (o->get_name() == "--normal-map") {
+            belong("--normal-map", normal_maps.at(normal++), &MaterialFiles::normal_map);
         }
     }
     return pairs;
+}
+
+void add_normal_map_flags(CLI::App& app, std::vector<std::string>& files, std::string& y,
+                          std::vector<CLI::Option*>& options) {
+    options.push_back(app.add_option("--normal-map", files,
+                                     "Tangent-space normal map (RGB = (n + 1) / 2; PNG or EXR) of "
+                                     "the --material FILE just before it: shading's normal, "
+                                     "instead of the heights' gradient")
+                          ->allow_extra_args(false));
+    options.push_back(app.add_option("--normal-map-y", y,
+                                     "The normal map's green channel: up (+v: OpenGL, Blender, "
+                                     "Unity) or down (-v: DirectX, Unreal)")
+                          ->capture_default_str());
 }
 
 void add_height_reading_flags(CLI::App& app, HeightReading& reading,
@@ -354,13 +375,14 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered,
             throw Error("--material: given " + std::to_string(materials.size()) +
                         " times; expected one (gallery and compare take several)");
         }
-        const std::vector<std::pair<std::string, std::string>> pairs =
-            paired_height_maps(*command, materials, height_maps);
+        const std::vector<MaterialFiles> pairs =
+            paired_material_files(*command, materials, height_maps, normal_maps);
         mixed = std::any_of(pairs.begin(), pairs.end(),
-                            [](const auto& p) { return is_builtin_material(p.first); }) &&
+                            [](const auto& p) { return is_builtin_material(p.material); }) &&
                 !std::all_of(pairs.begin(), pairs.end(),
-                             [](const auto& p) { return is_builtin_material(p.first); });
-        const auto& [name, height] = pairs.at(index);
+                             [](const auto& p) { return is_builtin_material(p.material); });
+        const MaterialFiles& chosen = pairs.at(index);
+        const std::string& name = chosen.material;
         // A new material: the scene file's height map and reading were for its old one.
         s.material = MaterialSource{};
         if (is_builtin_material(name)) {
@@ -372,22 +394,36 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered,
             }
             s.material.albedo = name;
         }
-        if (!height.empty() && s.material.albedo.empty()) {
-            throw Error("--height-map '" + height + "' needs --material FILE (an albedo image), " +
-                        "not the built-in material '" + name + "'");
+        for (const auto& [flag, file] : {std::pair{"--height-map", chosen.height_map},
+                                         std::pair{"--normal-map", chosen.normal_map}}) {
+            if (!file.empty() && s.material.albedo.empty()) {
+                throw Error(std::string(flag) + " '" + file +
+                            "' needs --material FILE (an albedo image), not the built-in "
+                            "material '" +
+                            name + "'");
+            }
         }
-        s.material.height = height;
-    } else if (has("--height-map", {"material.height"})) {
-        // The height map of --scene FILE's material.
-        if (height_maps.size() > 1) {
-            throw Error("--height-map: given " + std::to_string(height_maps.size()) +
-                        " times; expected one per --material FILE");
-        }
-        if (s.material.albedo.empty()) {
-            throw Error(
-                "--height-map needs --material FILE (an albedo image), not a built-in material");
-        }
-        s.material.height = height_maps.front();
+        s.material.height = chosen.height_map;
+        s.material.normal_map = chosen.normal_map;
+    } else {
+        // The height map and normal map of --scene FILE's material.
+        const auto of_scene_file = [&](const char* flag, const char* key,
+                                       const std::vector<std::string>& files, std::string& to) {
+            if (!has(flag, {key})) {
+                return;
+            }
+            if (files.size() > 1) {
+                throw Error(std::string(flag) + ": given " + std::to_string(files.size()) +
+                            " times; expected one per --material FILE");
+            }
+            if (s.material.albedo.empty()) {
+                throw Error(std::string(flag) +
+                            " needs --material FILE (an albedo image), not a built-in material");
+            }
+            to = files.front();
+        };
+        of_scene_file("--height-map", "material.height", height_maps, s.material.height);
+        of_scene_file("--normal-map", "material.normal_map", normal_maps, s.material.normal_map);
     }
     const bool file = !s.material.albedo.empty();
     // Each applies to one kind of material only; given for the other it would be ignored.
@@ -408,6 +444,9 @@ SceneDescription SceneFlags::describe(std::span<const Technique> rendered,
             s.material.reading.midlevel = height_reading.midlevel;
         if (has("--height-scale", {"material.height_scale"}))
             s.material.reading.scale = height_reading.scale;
+    }
+    if (has("--normal-map-y", {"material.normal_map_y"}) && (file || !mixed)) {
+        s.material.normal_map_y_down = normal_map_y_from_name(normal_map_y, "--normal-map-y");
     }
     if (has("--material-size", {"material.builtin_size"}) && (!file || !mixed)) {
         if (file) {
@@ -490,6 +529,7 @@ ProtectedInputs SceneFlags::inputs(const SceneDescription& description) const {
     inputs.add(scene_file);
     inputs.add(description.material.albedo);
     inputs.add(description.material.height);
+    inputs.add(description.material.normal_map);
     for (const std::string& file : table_files) {
         inputs.add(file);
     }

@@ -29,7 +29,8 @@ vec3 surface_to_tangent(SurfacePoint f, vec3 world_direction) {
 
 // frame_params and frame_shading hold the frame's constants (their per-pixel members are set
 // here); shadows: run the shadow method (the technique's own, or the horizon map's).
-FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint f,
+FragmentResult shade_fragment(sampler2D material, sampler2D normal_map, BakedData baked,
+                              SurfacePoint f,
                               TechniqueParams frame_params, ShadingInputs frame_shading,
                               LightParams light, bool shadows) {
     // The techniques trace in uv space; shading and the seen point's distance take the tangent
@@ -82,7 +83,7 @@ FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint 
         }
         s.light_visibility = 1.0f - r.shadow;
     }
-    r.color = shade_blinn_phong(material, hit.uv, p.lod, s, r.shading_fetches);
+    r.color = shade_blinn_phong(material, normal_map, hit.uv, p.lod, s, r.shading_fetches);
     r.depth = f.eye_distance + below;
     return r;
 }

@@ -1,17 +1,28 @@
 // Blinn-Phong shading at the seen texel, shared by every technique and by truth, so two
 // renderings differ only where their hit uv differs (DESIGN.md, "Data flow").
 
-vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s,
-                       INOUT(int) fetches) {
+// The bump normal in uv space: the normal map's (one fetch, at the footprint's level in its own
+// texels: it may be another size than the material) or the heights' gradient's (four).
+vec3 detail_normal(sampler2D material, sampler2D normal_map, vec2 uv, float lod, ShadingInputs s,
+                   INOUT(int) fetches) {
+    if (s.normal_mapped) {
+        fetches += 1;
+        float texels = float(textureSize(normal_map, 0).x) / float(textureSize(material, 0).x);
+        vec3 n = vec3(textureLod(normal_map, uv, lod + log2(texels)));
+        // Opposite normals filtered together may cancel: then the coarse normal.
+        return dot(n, n) > 1e-12f ? normalize(n) : vec3(0.0f, 0.0f, 1.0f);
+    }
+    return height_field_normal(height_gradient(material, uv, lod, fetches), s.depth_scale);
+}
+
+vec3 shade_blinn_phong(sampler2D material, sampler2D normal_map, vec2 uv, float lod,
+                       ShadingInputs s, INOUT(int) fetches) {
     fetches += 1;
     vec3 albedo = vec3(textureLod(material, uv, lod));
     vec3 n = vec3(0.0f, 0.0f, 1.0f);
     if (s.bump) {
-        // The height field's normal is uv space's (src/core/uv_tiling.hpp); shading is the
-        // tangent frame's.
-        n = true_normal(height_field_normal(height_gradient(material, uv, lod, fetches),
-                                            s.depth_scale),
-                        s.uv_aspect);
+        // Uv space's normal (src/core/uv_tiling.hpp); shading is the tangent frame's.
+        n = true_normal(detail_normal(material, normal_map, uv, lod, s, fetches), s.uv_aspect);
     }
     // The coarse surface hides a light below its own horizon; the soft edge over the last ~6
     // degrees avoids a hard terminator where bumps would otherwise catch grazing light.

@@ -70,6 +70,9 @@ struct ShadingInputs {
     // (1, 1) unless the tiling differs per axis. view_ts and light_ts are in the tangent frame;
     // the techniques trace in uv space (common/view.glsl, uv_space_direction).
     vec2 uv_aspect;
+    // The bump normal comes from the material's normal map (src/core/normal_map.hpp) instead of
+    // the heights' gradient.
+    bool normal_mapped;
 };
 
 // The scene's light in world space (src/core/light.hpp fills it in). LIGHT_DIRECTIONAL: vector

@@ -4,6 +4,9 @@
 // Every kind of baked data is one member of u_baked; the renderer binds those the technique
 // reads.
 layout(binding = 0) uniform sampler2D u_material;
+// The material's normal map (flat without one: u_shading.normal_mapped says whether it is read);
+// unit 9, after the baked data's (src/core/data_kinds.cpp).
+layout(binding = 9) uniform sampler2D u_normal_map;
 uniform BakedData u_baked;
 
 uniform vec3 u_eye;
@@ -52,7 +55,8 @@ void main() {
     f.shape_ts = v_shape;
 
     FragmentResult r =
-        shade_fragment(u_material, u_baked, f, u_params, u_shading, u_light, u_shadows);
+        shade_fragment(u_material, u_normal_map, u_baked, f, u_params, u_shading, u_light,
+                       u_shadows);
     if (!r.covered) {
         discard;  // outside the silhouette: the depth test keeps whatever lies behind
     }

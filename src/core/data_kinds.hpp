@@ -36,9 +36,9 @@ struct DataKindInfo {
     const char* description;     // one line, for help texts
     const char* file_extension;  // of its table files, e.g. ".vdm"
     const char* sidecar_key;     // the frame sidecar's technique.<key> that identifies the table
-    int first_texture_unit;      // its textures take units [first, first + slot count); the
-                                 // material has unit 0, and 13 to 15 are the GPU renderer's
-                                 // parking units (gpu_renderer.cpp, park_baked_samplers)
+    // Its textures take units [first, first + slot count); the material has unit 0, its normal
+    // map 9, and 13 to 15 are the GPU renderer's parking units (park_baked_samplers).
+    int first_texture_unit;
 };
 
 std::span<const DataKindInfo> all_data_kinds();

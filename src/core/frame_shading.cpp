@@ -14,6 +14,7 @@ shader::ShadingInputs frame_shading_inputs(const Scene& scene) {
     s.bump = technique_info(d.technique).bump_normal;
     s.light_visibility = 1.0f;
     s.uv_aspect = uv_tiling_terms(scene.uv_transform).aspect;
+    s.normal_mapped = !d.material.normal_map.empty();
     return s;
 }
 

@@ -33,7 +33,17 @@ json material_file_json(const MaterialSource& m) {
             {"height_is_depth", m.reading.is_depth},
             {"height_channel", m.reading.channel},
             {"height_midlevel", m.reading.midlevel},
-            {"height_scale", m.reading.scale}};
+            {"height_scale", m.reading.scale},
+            {"normal_map", m.normal_map},
+            {"normal_map_y", m.normal_map_y_down ? "down" : "up"}};
+}
+
+bool normal_map_y_from_name(const std::string& name, const std::string& where) {
+    if (name != "up" && name != "down") {
+        throw Error(where + ": expected up (OpenGL's convention) or down (DirectX's), got '" +
+                    name + "'");
+    }
+    return name == "down";
 }
 
 std::string material_source_name(const MaterialSource& m) {
@@ -232,6 +242,13 @@ SceneDescription scene_from_json(const json& j, const SceneDescription& base,
         m.read("height_channel", s.material.reading.channel);
         m.read("height_midlevel", s.material.reading.midlevel);
         m.read("height_scale", s.material.reading.scale);
+        m.read("normal_map", s.material.normal_map);
+        if (m.has("normal_map_y")) {
+            std::string y;
+            m.read("normal_map_y", y);
+            s.material.normal_map_y_down =
+                normal_map_y_from_name(y, source + ": key 'material.normal_map_y'");
+        }
     }
     r.read("mesh", s.mesh);
     r.read("mesh_segments", s.mesh_segments);
@@ -341,6 +358,8 @@ Scene build_scene(const SceneDescription& description) {
     }
     scene.texture =
         make_texture(scene.material.rgba, Wrap::repeat, Filter::linear, MipFilter::linear);
+    scene.normal_map = m.normal_map.empty() ? flat_normal_map()
+                                            : load_normal_map(m.normal_map, m.normal_map_y_down);
     MeshOptions options;
     options.segments = description.mesh_segments;
     scene.mesh = make_mesh(description.mesh, options);

@@ -15,6 +15,7 @@
 #include "core/light.hpp"
 #include "core/material.hpp"
 #include "core/mesh.hpp"
+#include "core/normal_map.hpp"
 #include "core/procedural_materials.hpp"
 #include "core/scene_validation.hpp"
 #include "core/shared_code.hpp"
@@ -30,12 +31,17 @@ struct MaterialSource {
     std::string albedo;              // RGBA file (height in A), or albedo with `height`
     std::string height;              // optional separate height file
     HeightReading reading;           // how the files' height data becomes D (channel, remap)
+    std::string normal_map;          // optional tangent-space normal map (core/normal_map.hpp)
+    bool normal_map_y_down = false;  // its green channel points along -v (DirectX's convention)
 };
 
 // A material file's keys of the scene JSON ("albedo", "height", "height_is_depth",
-// "height_channel", "height_midlevel", "height_scale"): scene_to_json's material and compare's
-// material_files write the same.
+// "height_channel", "height_midlevel", "height_scale", "normal_map", "normal_map_y": "up" or
+// "down"): scene_to_json's material and compare's material_files write the same.
 nlohmann::json material_file_json(const MaterialSource& m);
+// "up" or "down" (--normal-map-y, the key normal_map_y): true for down; Error naming `where`
+// otherwise.
+bool normal_map_y_from_name(const std::string& name, const std::string& where);
 // The material's name as Material::name will be: the built-in's, or the albedo file's stem.
 std::string material_source_name(const MaterialSource& m);
 
@@ -109,7 +115,8 @@ SceneDescription with_technique(SceneDescription scene, Technique technique);
 struct Scene {
     SceneDescription description;
     Material material;
-    Texture2D texture;  // the material as a mip-mapped, repeat-wrapped, trilinear texture
+    Texture2D texture;     // the material as a mip-mapped, repeat-wrapped, trilinear texture
+    NormalMap normal_map;  // MaterialSource::normal_map's, or flat_normal_map() without one
     Mesh mesh;
     glm::mat3 uv_transform{1.0f};  // applied to mesh uv: uv' = (uv_transform * (uv, 1)).xy
     // The baked data of the kinds the technique reads (src/bake/bakers.hpp loads or bakes it);

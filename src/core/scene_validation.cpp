@@ -140,6 +140,9 @@ void check_material(const SceneDescription& s, const Checker& c) {
         c.require(m.height.empty(), "--height-map", "material.height",
                   "no height map with a built-in material (it needs an albedo file)",
                   "'" + m.height + "'");
+        c.require(m.normal_map.empty(), "--normal-map", "material.normal_map",
+                  "no normal map with a built-in material (it needs an albedo file)",
+                  "'" + m.normal_map + "'");
         // How a file's height data is read: a built-in material's heights are D already.
         const HeightReading files;
         c.require(m.reading.channel.empty(), "--height-channel", "material.height_channel",
@@ -153,6 +156,8 @@ void check_material(const SceneDescription& s, const Checker& c) {
                   "the default 1 with a built-in material (it remaps a file's heights)",
                   fmt::format("{}", m.reading.scale));
     }
+    c.require(!m.normal_map_y_down || !m.normal_map.empty(), "--normal-map-y",
+              "material.normal_map_y", "a normal map to read (--normal-map FILE)", "down");
     c.in_range(m.reading.midlevel, -kMaxHeightMidlevel, kMaxHeightMidlevel, "--height-midlevel",
                "material.height_midlevel", "the value on the coarse surface");
     c.in_range(m.reading.scale, kMinHeightScale, kMaxHeightScale, "--height-scale",

@@ -15,9 +15,9 @@ TraceResult trace(Technique t, sampler2D material, vec2 uv, vec3 view_ts, Techni
                   const BakedData& baked = {});
 
 // shaders/common/fragment.glsl: the fragment pipeline, and the registry's dispatch it calls.
-FragmentResult shade_fragment(sampler2D material, BakedData baked, SurfacePoint f,
-                              TechniqueParams frame_params, ShadingInputs frame_shading,
-                              LightParams light, bool shadows);
+FragmentResult shade_fragment(sampler2D material, sampler2D normal_map, BakedData baked,
+                              SurfacePoint f, TechniqueParams frame_params,
+                              ShadingInputs frame_shading, LightParams light, bool shadows);
 TraceResult trace_technique(sampler2D material, BakedData baked, vec2 uv, vec3 view_ts,
                             TechniqueParams p);
 bool technique_in_shadow(sampler2D material, BakedData baked, TraceResult hit, vec3 light_ts,
@@ -79,6 +79,7 @@ vec3 light_direction(LightParams light, vec3 point);
 vec3 light_radiance(LightParams light, vec3 point);
 
 // shaders/common/shading.glsl.
-vec3 shade_blinn_phong(sampler2D material, vec2 uv, float lod, ShadingInputs s, INOUT(int) fetches);
+vec3 shade_blinn_phong(sampler2D material, sampler2D normal_map, vec2 uv, float lod,
+                       ShadingInputs s, INOUT(int) fetches);
 
 }  // namespace parallax::shader

@@ -29,6 +29,7 @@ shader::SurfacePoint surface_point(const SurfaceFragment& f) {
 // The frame's constants of the fragment pipeline.
 struct FrameInputs {
     shader::sampler2D material;
+    shader::sampler2D normal_map;
     shader::BakedData baked;
     shader::TechniqueParams params;
     shader::ShadingInputs shading;
@@ -43,6 +44,7 @@ void render_cpu(const Scene& scene, Frame& frame) {
     require_baked_data(scene);
     prepare_frame(frame, scene);
     const FrameInputs in{{&scene.texture},
+                         {&scene.normal_map.texture},
                          baked_samplers(scene.baked),
                          technique_params(scene.description),
                          frame_shading_inputs(scene),
@@ -69,8 +71,9 @@ void render_cpu(const Scene& scene, Frame& frame) {
                 // behind the best seen point. Each step moves to a farther triangle of the
                 // tile's bin, so this ends. The pixel's fetches include every shaded fragment's.
                 const auto shade = [&](const SurfaceFragment& fragment) {
-                    return shader::shade_fragment(in.material, in.baked, surface_point(fragment),
-                                                  in.params, in.shading, in.light, in.shadows);
+                    return shader::shade_fragment(in.material, in.normal_map, in.baked,
+                                                  surface_point(fragment), in.params, in.shading,
+                                                  in.light, in.shadows);
                 };
                 shader::FragmentResult r = shade(f);
                 int part = f.part;

@@ -24,6 +24,9 @@ namespace parallax {
 namespace {
 
 constexpr int kTargets = 3;  // colour, aov0 (u, v, depth, mask), aov1 (fetches, shadow, ...)
+// u_normal_map's layout binding in shaders/glsl/render.frag: after the baked data's units
+// (src/core/data_kinds.cpp), before the parking units.
+constexpr int kNormalMapUnit = 9;
 
 // The coarse mesh on the GPU, and what it was made from.
 struct MeshObjects {
@@ -242,6 +245,7 @@ void set_uniforms(GLuint program, const Scene& scene, std::set<std::string>& set
     glUniform1i(at("u_shading.bump"), s.bump ? 1 : 0);
     glUniform1f(at("u_shading.light_visibility"), s.light_visibility);
     glUniform2fv(at("u_shading.uv_aspect"), 1, &s.uv_aspect[0]);
+    glUniform1i(at("u_shading.normal_mapped"), s.normal_mapped ? 1 : 0);
     // render.frag replaces these per fragment, but copying the struct keeps them active: set,
     // as the CPU passes them (zero), so that every active uniform has a value from here.
     glUniform3fv(at("u_shading.view_ts"), 1, &s.view_ts[0]);
@@ -324,6 +328,7 @@ std::vector<glm::vec4> read_target(int index, int width, int height) {
 struct GpuRenderer::GlObjects {
     std::unique_ptr<MeshObjects> mesh;
     std::unique_ptr<TextureObject> texture;
+    std::unique_ptr<TextureObject> normal_map;  // unit kNormalMapUnit
     std::unique_ptr<FramebufferObjects> framebuffer;
     std::array<std::unique_ptr<BakedObjects>, kDataKindCount> baked;  // by DataKind
     GLuint query = 0;
@@ -427,6 +432,12 @@ double GpuRenderer::draw(const Scene& scene) {
         o.texture = upload_texture(scene.texture);
         o.texture->key = key;
     }
+    if (const std::string key = std::to_string(scene.normal_map.hash);
+        !o.normal_map || o.normal_map->key != key) {
+        o.normal_map.reset();
+        o.normal_map = upload_texture(scene.normal_map.texture);
+        o.normal_map->key = key;
+    }
     require_baked_data(scene);
     for (std::size_t k = 0; k < o.baked.size(); ++k) {
         // The object identifies its content: a scene shares one until it gets another.
@@ -463,6 +474,8 @@ double GpuRenderer::draw(const Scene& scene) {
     glBindVertexArray(o.mesh->vao);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, o.texture->texture);
+    glActiveTexture(GLenum(GL_TEXTURE0 + kNormalMapUnit));
+    glBindTexture(GL_TEXTURE_2D, o.normal_map->texture);
     for (std::size_t k = 0; k < o.baked.size(); ++k) {
         if (!scene.baked[k]) {
             continue;

@@ -244,7 +244,9 @@ CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCSce
     s.light_radiance = radiance_at(light, point);
     s.light_visibility = scene.description.shadows ? 1.0f - hidden : 1.0f;
     int shading_fetches = 0;
-    const glm::vec3 color = shader::shade_blinn_phong(material, base.uv, lod, s, shading_fetches);
+    const shader::sampler2D normal_map{&scene.normal_map.texture};
+    const glm::vec3 color =
+        shader::shade_blinn_phong(material, normal_map, base.uv, lod, s, shading_fetches);
     // Truth finds its hit without the texture: no technique fetches. The base triangle's part
     // (micro_mesh.hpp: base_triangles are the mesh's triangles).
     const int part = scene.mesh.vertices[truth.mesh.base_triangles[hit.base.triangle][0]].part;

@@ -1,12 +1,12 @@
 // `parallax material export`: a built-in material as files that render as the built-in does.
 // The EXR reads back bit for bit (the same material hash, the same picture); the PNG pair to
-// within its quantisation; a file of the same name that the command did not write is refused and
-// kept; a bad material is one line and leaves no folder.
+// within its quantisation, the normal map as the heights' normals; a file of the same name that
+// the command did not write is refused and kept; a bad material is one line and leaves no folder.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -71,6 +71,25 @@ TEST_F(MaterialExport, ThePngPairRendersTheSameToItsQuantisation) {
     }
     std::printf("largest difference %.1f codes of 255\n", double(largest) * 255.0);
     EXPECT_LE(largest, 2.0f / 255.0f + 1e-6f);
+}
+
+// <name>-normal.png holds the heights' own normals at the default depth: as --normal-map it
+// shades pom's picture as the heights do, to the map's 16-bit rounding and the normalisation
+// before rather than after filtering (tests/render/normal_map_test.cpp measures that closer).
+TEST_F(MaterialExport, TheNormalMapIsTheHeightsOwn) {
+    render("heights", "--material " + (out / "cobbles.exr").string());
+    render("normals", "--material " + (out / "cobbles.exr").string() + " --normal-map " +
+                          (out / "cobbles-normal.png").string());
+    const ImageF a = load_image(dir / "heights.png");
+    const ImageF b = load_image(dir / "normals.png");
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    std::size_t close = 0;
+    for (std::size_t i = 0; i < a.samples.size(); ++i) {
+        close += std::abs(a.samples[i] - b.samples[i]) <= 3.0f / 255.0f + 1e-6f;
+    }
+    const double share = double(close) / double(a.samples.size());
+    std::printf("within 3 codes: %.4f of the samples\n", share);
+    EXPECT_GT(share, 0.9);  // measured 0.967 of the samples
 }
 
 TEST_F(MaterialExport, AFileItDidNotWriteIsKept) {

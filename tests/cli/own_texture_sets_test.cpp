@@ -161,5 +161,50 @@ TEST_F(OwnTextureSets, TilingPerAxisIsRecordedAndChecked) {
     }
 }
 
+// --normal-map FILE belongs to the --material before it, as a height map does; its y convention
+// is recorded; given where nothing reads it, it is an error (tests/render/normal_map_test.cpp
+// measures what it does to the picture).
+TEST_F(OwnTextureSets, NormalMapFlags) {
+    ImageF flat(4, 4, 3, 0.5f);
+    for (int i = 0; i < 16; ++i) {
+        flat.samples[std::size_t(i) * 3 + 2] = 1.0f;  // (0, 0, 1)
+    }
+    save_png(dir / "flat.png", flat);
+    const std::string normal = (dir / "flat.png").string();
+    const CliResult r = run_cli("render --technique pom" + view + "--material " +
+                                (set / "cobbles.exr").string() + " --normal-map " + normal +
+                                " --normal-map-y down --out " + (dir / "n.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string sidecar = testing::read_text(dir / "n.json");
+    EXPECT_NE(sidecar.find("flat.png"), std::string::npos);
+    EXPECT_NE(sidecar.find("\"normal_map_y\": \"down\""), std::string::npos);
+    // Two materials, the map after the second: only it has one.
+    const fs::path out = dir / "g";
+    const CliResult g = run_cli("gallery --techniques bump" + view + "--material " +
+                                (set / "cobbles.exr").string() + " --material " +
+                                (set / "cobbles-albedo.png").string() + " --height-map " +
+                                (set / "cobbles-height.png").string() + " --normal-map " + normal +
+                                " --out-dir " + out.string());
+    ASSERT_EQ(g.exit_code, 0) << g.err;
+    EXPECT_EQ(testing::read_text(out / "cobbles-bump.json").find("flat.png"), std::string::npos);
+    EXPECT_NE(testing::read_text(out / "cobbles-albedo-bump.json").find("flat.png"),
+              std::string::npos);
+    const std::vector<std::pair<std::string, std::string>> faults = {
+        {"--material bricks --normal-map " + normal, "needs --material FILE"},
+        {"--normal-map " + normal + " --material " + (set / "cobbles.exr").string(),
+         "expected it right after the --material FILE it belongs to"},
+        {"--material " + (set / "cobbles.exr").string() + " --normal-map-y down",
+         "--normal-map-y: expected a normal map to read"},
+        {"--material " + (set / "cobbles.exr").string() + " --normal-map " + normal +
+             " --normal-map-y left",
+         "--normal-map-y: expected up (OpenGL's convention) or down (DirectX's)"}};
+    for (const auto& [flags, message] : faults) {
+        const CliResult e = run_cli("render " + flags + " --out " + (dir / "e.png").string());
+        EXPECT_EQ(e.exit_code, 1) << flags;
+        EXPECT_NE(e.err.find(message), std::string::npos) << flags << ": " << e.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "e.png"));
+}
+
 }  // namespace
 }  // namespace parallax

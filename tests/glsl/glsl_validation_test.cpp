@@ -106,11 +106,12 @@ void main() {
     s.depth_scale = p.depth_scale;
     s.light_visibility = 1.0f;
     s.uv_aspect = vec2(1.0f);
+    s.normal_mapped = false;
     s.bump = )" +
            (info.bump_normal ? "true" : "false") +
            R"(;
     int fetches = r.fetches;
-    vec3 colour = shade_blinn_phong(u_material, r.uv, p.lod, s, fetches);
+    vec3 colour = shade_blinn_phong(u_material, u_material, r.uv, p.lod, s, fetches);
     o_colour = vec4(colour, r.height + float(fetches));
 }
 )";

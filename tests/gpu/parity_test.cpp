@@ -17,6 +17,8 @@
 
 #include "core/error.hpp"
 #include "core/frame_io.hpp"
+#include "core/image_io.hpp"
+#include "core/procedural_materials.hpp"
 #include "core/scene.hpp"
 #include "core/shader_sources.hpp"
 #include "core/technique_parameters.hpp"
@@ -24,6 +26,7 @@
 #include "gpu/gl_program.hpp"
 #include "gpu/gpu_renderer.hpp"
 #include "support/small_baked_data.hpp"
+#include "support/temp_dir.hpp"
 
 namespace parallax {
 namespace {
@@ -333,6 +336,47 @@ TEST(GpuParity, TilingThatDiffersPerAxis) {
         scene.description.shadow_method = ShadowMethod::horizon;
         expect_parity(parity(render_cpu(scene), gpu().render(scene), texels),
                       mesh + "/pom --shadows horizon --uv-tiling 1,2");
+    }
+}
+
+// A normal map (core/normal_map.hpp) on both sides: bricks as an EXR with a wavy 48x48 map (not
+// the material's size, so its level is the footprint's plus log2 of the ratio), in OpenGL's and
+// DirectX's green convention. The same bounds.
+TEST(GpuParity, NormalMap) {
+    testing::TempDir dir;
+    const Material bricks = builtin_material("bricks", 128);
+    std::vector<ExrChannel> channels = {{"R", {}}, {"G", {}}, {"B", {}}, {"A", {}}};
+    for (std::size_t i = 0; i < bricks.rgba.samples.size(); ++i) {
+        channels[i % 4].values.push_back(bricks.rgba.samples[i]);
+    }
+    save_exr(dir / "bricks.exr", 128, 128, channels);
+    ImageF wavy(48, 48, 3);
+    for (int y = 0; y < 48; ++y) {
+        for (int x = 0; x < 48; ++x) {
+            const glm::vec3 n = glm::normalize(glm::vec3(0.6f * std::sin(0.5f * float(x)),
+                                                         0.6f * std::cos(0.3f * float(y)), 1.0f));
+            for (int c = 0; c < 3; ++c) {
+                wavy.at(x, y, c) = (n[c] + 1.0f) / 2.0f;
+            }
+        }
+    }
+    save_png(dir / "wavy.png", wavy, 16);
+    for (const std::string mesh : {"plane", "sphere"}) {
+        for (const bool y_down : {false, true}) {
+            SceneDescription d = parity_view(mesh, "bricks", 25.0f);
+            d.material.albedo = (dir / "bricks.exr").string();
+            d.material.normal_map = (dir / "wavy.png").string();
+            d.material.normal_map_y_down = y_down;
+            Scene scene = build_scene(d);
+            testing::attach_every_small_baked_data(scene);
+            const glm::vec2 texels(128.0f);
+            for (const Technique t : {Technique::bump, Technique::pom, Technique::cone}) {
+                scene.description.technique = t;
+                expect_parity(parity(render_cpu(scene), gpu().render(scene), texels),
+                              mesh + "/" + technique_info(t).name + " --normal-map" +
+                                  (y_down ? " --normal-map-y down" : ""));
+            }
+        }
     }
 }
 

@@ -308,8 +308,10 @@ TEST(Robustness, ShadingTheResultsGivesFiniteColour) {
                             in.light_visibility = 1.0f;
                             // The extreme of --uv-tiling's range (1000 by 0.001) for one light.
                             in.uv_aspect = light == -v ? vec2(1000.0f, 0.001f) : vec2(1.0f);
+                            in.normal_mapped = false;  // normal_map_test covers the map
                             int fetches = r.fetches;
-                            const vec3 c = shade_blinn_phong(sampler2D{&field.texture}, r.uv, p.lod,
+                            const vec3 c = shade_blinn_phong(sampler2D{&field.texture},
+                                                             sampler2D{&field.texture}, r.uv, p.lod,
                                                              in, fetches);
                             if (!finite(c) || fetches != r.fetches + (in.bump ? 5 : 1)) {
                                 not_finite.add(describe(info.id, field.name, v, p, r) + " colour " +
