@@ -30,9 +30,8 @@ vec3 surface_to_tangent(SurfacePoint f, vec3 world_direction) {
 // frame_params and frame_shading hold the frame's constants (their per-pixel members are set
 // here); shadows: run the shadow method (the technique's own, or the horizon map's).
 FragmentResult shade_fragment(sampler2D material, sampler2D normal_map, BakedData baked,
-                              SurfacePoint f,
-                              TechniqueParams frame_params, ShadingInputs frame_shading,
-                              LightParams light, bool shadows) {
+                              SurfacePoint f, TechniqueParams frame_params,
+                              ShadingInputs frame_shading, LightParams light, bool shadows) {
     // The techniques trace in uv space; shading and the seen point's distance take the tangent
     // frame's directions (they differ only under a tiling that differs per axis).
     vec3 view_frame = surface_to_tangent(f, f.to_eye);
