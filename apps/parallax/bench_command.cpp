@@ -133,13 +133,15 @@ Action add_bench_command(CLI::App& app) {
     add_backend_flag(*bench, flags->backend);
     bench
         ->add_option("--techniques", flags->techniques,
-                     "Techniques, each once (default: all shader techniques)")
-        ->delimiter(',');
+                     "Techniques, comma-separated, each once (default: all shader techniques)")
+        ->delimiter(',')
+        ->allow_extra_args(false);  // `a,b` as compare's lists, not `a b`
     bench
         ->add_option("--sizes", flags->sizes,
-                     "Resolutions WxH, each once, W and H in [1, 16384] and within the memory "
-                     "bound of docs/reliability.md")
+                     "Resolutions WxH, comma-separated, each once, W and H in [1, 16384] and "
+                     "within the memory bound of docs/reliability.md")
         ->delimiter(',')
+        ->allow_extra_args(false)
         ->capture_default_str();
     bench->add_option("--frames", flags->frames, "Frames per measurement (the median is printed)")
         ->capture_default_str();

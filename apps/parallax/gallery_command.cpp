@@ -125,8 +125,9 @@ Action add_gallery_command(CLI::App& app) {
         ->capture_default_str();
     gallery
         ->add_option("--techniques", flags->techniques,
-                     "Techniques to render, each once (default: all)")
-        ->delimiter(',');
+                     "Techniques to render, comma-separated, each once (default: all)")
+        ->delimiter(',')
+        ->allow_extra_args(false);  // `a,b` as compare's lists, not `a b`
     add_backend_flag(*gallery, flags->backend);
     return [flags] {
         std::vector<Technique> ids = parse_techniques(flags->techniques, "--techniques");

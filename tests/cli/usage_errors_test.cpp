@@ -149,6 +149,21 @@ TEST(UsageErrors, SharedFlagsMeanTheSameInEveryCommand) {
     EXPECT_NE(vdm.out.find("--table-size"), std::string::npos);
 }
 
+// One list syntax: `a,b` in every command; `a b` is refused as it is in compare (the second
+// name is an argument no flag takes), not read as a list in gallery and bench only.
+TEST(UsageErrors, ListsAreCommaSeparatedInEveryCommand) {
+    TempDir dir;
+    for (const std::string& command : std::vector<std::string>{
+             "gallery --techniques none bump --out-dir " + (dir / "g").string(),
+             "bench --techniques none bump", "bench --sizes 64x36 32x18",
+             "compare --techniques none,bump --meshes plane sphere --out-dir " +
+                 (dir / "c").string()}) {
+        expect_usage_error(command, "(see parallax ");
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "g"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+}
+
 // One default per shared flag: every command that renders starts on the CPU (bench started on
 // the GPU).
 TEST(UsageErrors, EveryCommandDefaultsToTheSameBackend) {
