@@ -93,7 +93,12 @@ void fill_height(ImageF& rgba, const ImageF& v, const HeightReading& reading,
     const float offset = 1.0f - scale * reading.midlevel;
     const auto d = [&](float value) { return scale * value + offset; };
     const bool identity = reading.midlevel == 1.0f && scale == 1.0f;
-    const Extreme* outside = d(high.value) > 1.0f ? &high : d(low.value) < 0.0f ? &low : nullptr;
+    // A millionth of the shell's depth of float rounding (the fit the error names puts the
+    // extremes at 1 and 0 only to rounding); D is clamped into [0, 1] below.
+    constexpr float kRounding = 1e-6f;
+    const Extreme* outside = d(high.value) > 1.0f + kRounding ? &high
+                             : d(low.value) < -kRounding      ? &low
+                                                              : nullptr;
     if (outside != nullptr) {
         const std::string depth = reading.is_depth ? " (of 1 - the depth)" : "";
         if (identity) {
@@ -115,7 +120,7 @@ void fill_height(ImageF& rgba, const ImageF& v, const HeightReading& reading,
     }
     for (int y = 0; y < v.height; ++y) {
         for (int x = 0; x < v.width; ++x) {
-            rgba.at(x, y, 3) = d(v.at(x, y));
+            rgba.at(x, y, 3) = std::clamp(d(v.at(x, y)), 0.0f, 1.0f);
         }
     }
 }

@@ -243,6 +243,14 @@ TEST(Material, RemapOutsideTheShellNamesTheValueAndAFit) {
         load_material(dir / "albedo.exr", dir / "height.exr", {.midlevel = 0.75f, .scale = 2.0f});
     EXPECT_EQ(fit.rgba.at(1, 0, 3), 1.0f);
     EXPECT_EQ(fit.rgba.at(2, 0, 3), 0.0f);
+    // Values that are no binary fractions: the fit lands on 1 and 0 only to float rounding,
+    // which the loader forgives (a millionth) and clamps away.
+    save_exr(dir / "odd.exr", 3, 1, {{"Y", {0.1f, 0.37f, 0.83f}}});
+    const Material odd = load_material(dir / "albedo.exr", dir / "odd.exr",
+                                       {.midlevel = 0.83f, .scale = 1.0f / (0.83f - 0.1f)});
+    EXPECT_NEAR(odd.rgba.at(0, 0, 3), 0.0f, 1e-6f);
+    EXPECT_NEAR(odd.rgba.at(1, 0, 3), (0.37f - 0.1f) / (0.83f - 0.1f), 1e-6f);
+    EXPECT_NEAR(odd.rgba.at(2, 0, 3), 1.0f, 1e-6f);
 }
 
 TEST(Material, RgbFileWithoutHeightMapIsAnError) {
