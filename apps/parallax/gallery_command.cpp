@@ -168,11 +168,11 @@ Action add_gallery_command(CLI::App& app) {
             GallerySection section{materials[m], {}};
             for (std::size_t i = 0; i < chosen.size(); ++i) {
                 const TechniqueInfo& t = *chosen[i];
+                const std::string stem = render_stem(materials[m], t, several);
                 std::fprintf(stderr, "\r[%zu/%zu] %-32s", m * chosen.size() + i + 1, total,
-                             render_stem(materials[m], t, several).c_str());
+                             stem.c_str());
                 std::fflush(stderr);
                 scene->description = with_technique(descriptions[m], t.id);
-                const std::string stem = render_stem(materials[m], t, several);
                 renderer.attach_baked_data(*scene);
                 const Frame frame = renderer.render(*scene);
                 const FrameOutputs names{stem + ".png", stem + ".exr", stem + ".json"};

@@ -531,9 +531,7 @@ std::vector<VariantSummary> summarize(const std::vector<SweepRow>& rows) {
         it->mean_fetches += m.mean_fetches;
         it->ms += 1000.0 * m.wall_seconds;
         it->baked_mb += double(r.baked_bytes) / 1e6;
-        it->bake_seconds = it->bake_seconds < 0.0 || r.bake_seconds < 0.0
-                               ? -1.0
-                               : it->bake_seconds + r.bake_seconds;
+        it->bake_seconds = add_bake_seconds(it->bake_seconds, r.bake_seconds);
     }
     for (std::size_t i = 0; i < summary.size(); ++i) {
         VariantSummary& v = summary[i];

@@ -166,9 +166,7 @@ void add_baked_cost(const Scene& scene, SweepRow& row) {
             continue;
         }
         row.baked_bytes += gpu_bytes(*data);
-        row.bake_seconds = data->cost.seconds < 0.0 || row.bake_seconds < 0.0
-                               ? -1.0
-                               : row.bake_seconds + data->cost.seconds;
+        row.bake_seconds = add_bake_seconds(row.bake_seconds, data->cost.seconds);
     }
 }
 
@@ -297,6 +295,10 @@ void render_animations(Scene& scene, const TruthScene& truth, const SweepSpec& s
 }
 
 }  // namespace
+
+double add_bake_seconds(double total, double seconds) {
+    return total < 0.0 || seconds < 0.0 ? -1.0 : total + seconds;
+}
 
 std::vector<SweepMaterial> sweep_materials(const SweepSpec& spec) {
     std::vector<SweepMaterial> materials;

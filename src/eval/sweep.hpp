@@ -141,6 +141,9 @@ struct SweepRow {
     double bake_seconds = 0.0;
 };
 
+// total + seconds for bake times where a negative one is unknown: unknown if either is.
+double add_bake_seconds(double total, double seconds);
+
 // An orbit animation of the showcase scene, a file in the report's anim/ folder.
 struct SweepAnimation {
     std::string technique;  // registry name, or "truth"
