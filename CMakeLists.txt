@@ -31,6 +31,7 @@ find_package(tinyobjloader CONFIG REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # header-only: libtinygltf-dev
 find_package(Threads REQUIRED)  # glslang's config names Threads::Threads without finding it
 find_package(glslang CONFIG REQUIRED)
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)  # spirv-tools: legalization for HLSL and Metal
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy egl)

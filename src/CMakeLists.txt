@@ -79,12 +79,13 @@ parallax_module(eval)
 target_link_libraries(parallax_eval PUBLIC parallax_core parallax_bake parallax_cpu parallax_gpu
                       parallax_truth PRIVATE TBB::tbb fmt::fmt)
 
-# export: a technique's shader in another engine's language (glslang to SPIR-V, SPIRV-Cross
-# back out).
+# export: a technique's shader in another engine's language (glslang to SPIR-V, SPIRV-Tools'
+# legalization for HLSL and Metal, SPIRV-Cross back out).
 parallax_module(export)
 target_link_libraries(parallax_export PUBLIC parallax_core
                       PRIVATE glslang::glslang glslang::SPIRV
-                      glslang::glslang-default-resource-limits PkgConfig::SPIRV_CROSS fmt::fmt)
+                      glslang::glslang-default-resource-limits SPIRV-Tools-opt
+                      PkgConfig::SPIRV_CROSS fmt::fmt)
 
 # Every module, for the programs that use them all: the CLI and the tests.
 add_library(parallax_library INTERFACE)

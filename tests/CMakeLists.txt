@@ -27,6 +27,8 @@ endfunction()
 parallax_test_folder(unit unit)
 parallax_test_folder(techniques technique)
 parallax_test_folder(glsl glsl)
+# It validates and disassembles the SPIR-V it checks.
+target_link_libraries(split_opaque_uniforms_test PRIVATE SPIRV-Tools-opt)
 parallax_test_folder(render render)
 parallax_test_folder(cli cli)
 parallax_test_folder(truth truth)

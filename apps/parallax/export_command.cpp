@@ -27,14 +27,15 @@ Action add_export_command(CLI::App& app) {
     CLI::App* exporter = app.add_subcommand(
         "export",
         "Write one technique's GPU shader as one self-contained file for another engine: GLSL "
-        "4.50, or GLSL ES 3.00 (WebGL2) through glslang and SPIRV-Cross; docs/integration.md "
-        "has its interface");
+        "4.50, or through glslang and SPIRV-Cross GLSL ES 3.00 (WebGL2), HLSL (shader model 5.0) "
+        "or Metal (MSL 2.0); docs/integration.md has its interface");
     auto flags = std::make_shared<ExportFlags>();
     exporter->add_option("--technique", flags->technique, "Technique: " + technique_names())
         ->capture_default_str();
     exporter
-        ->add_option("--lang", flags->language,
-                     "glsl (4.50) or glsl-es (3.00, WebGL2); not yet hlsl or msl")
+        ->add_option(
+            "--lang", flags->language,
+            "glsl (4.50), glsl-es (3.00, WebGL2), hlsl (shader model 5.0) or msl (Metal 2.0)")
         ->capture_default_str();
     exporter
         ->add_option("--stage", flags->stage,
@@ -45,7 +46,9 @@ Action add_export_command(CLI::App& app) {
                      "1: the fragment stage writes the seen point's depth; 0: it does not, "
                      "keeping early-z")
         ->capture_default_str();
-    exporter->add_option("--out", flags->out, "Output file: .glsl (glsl, glsl-es), .hlsl or .metal")
+    exporter
+        ->add_option("--out", flags->out,
+                     "Output file: .glsl (glsl, glsl-es), .hlsl (hlsl) or .metal (msl)")
         ->required();
     return [flags] {
         ShaderExportOptions o;

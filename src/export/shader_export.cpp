@@ -8,14 +8,17 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 #include <spirv_cross/spirv_cross_c.h>
+#include <spirv-tools/optimizer.hpp>
 
 #include "core/error.hpp"
 #include "core/shader_sources.hpp"
+#include "export/split_opaque_uniforms.hpp"
 
 namespace parallax {
 namespace {
 
-constexpr ShaderLanguage kLanguages[] = {ShaderLanguage::glsl, ShaderLanguage::glsl_es};
+constexpr ShaderLanguage kLanguages[] = {ShaderLanguage::glsl, ShaderLanguage::glsl_es,
+                                         ShaderLanguage::hlsl, ShaderLanguage::msl};
 
 // glslang's process-wide state, set up once (its InitializeProcess is not thread-safe).
 void initialize_glslang() {
@@ -54,8 +57,41 @@ std::vector<unsigned> compile_to_spirv(const AssembledGlsl& glsl, ShaderStage st
     return spirv;
 }
 
-// SPIR-V as GLSL ES 3.00 through SPIRV-Cross's C API, one context per call.
-std::string cross_compile_to_es(const std::vector<unsigned>& spirv) {
+// HLSL and Metal hold no samplers in structs, as parameters or as uniforms. SPIRV-Tools'
+// legalization passes (the ones DXC and glslang run on HLSL that keeps textures in structs)
+// inline every function, so the struct parameters go and every read of the baked data becomes
+// an access chain from `u_baked` itself; split_opaque_struct_uniforms then gives each of its
+// members a variable of its own. The module is not validated first: OpenGL's loose uniforms
+// hold bools, which the validator's Vulkan-minded rule refuses and both back ends accept.
+std::vector<unsigned> flatten_for_hlsl_and_msl(const std::vector<unsigned>& spirv) {
+    spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
+    std::string messages;
+    optimizer.SetMessageConsumer(
+        [&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
+            messages += std::string(message) + "\n";
+        });
+    optimizer.RegisterLegalizationPasses();
+    spvtools::OptimizerOptions options;
+    options.set_run_validator(false);
+    std::vector<unsigned> legal;
+    if (!optimizer.Run(spirv.data(), spirv.size(), &legal, options)) {
+        throw Error("export: SPIRV-Tools could not legalize the shader: " + messages);
+    }
+    // The split leaves the struct types unused; dead-code elimination takes them away, so the
+    // output declares no struct of textures.
+    spvtools::Optimizer cleanup(SPV_ENV_UNIVERSAL_1_0);
+    cleanup.RegisterPass(spvtools::CreateAggressiveDCEPass());
+    const std::vector<unsigned> split = split_opaque_struct_uniforms(legal);
+    std::vector<unsigned> clean;
+    if (!cleanup.Run(split.data(), split.size(), &clean, options)) {
+        throw Error("export: SPIRV-Tools could not tidy the split shader: " + messages);
+    }
+    return clean;
+}
+
+// SPIR-V as GLSL ES 3.00, HLSL (shader model 5.0) or Metal (MSL 2.0) through SPIRV-Cross's C
+// API, one context per call.
+std::string cross_compile(const std::vector<unsigned>& spirv, ShaderLanguage language) {
     spvc_context context = nullptr;
     if (spvc_context_create(&context) != SPVC_SUCCESS) {
         throw Error("export: SPIRV-Cross could not start");
@@ -70,15 +106,25 @@ std::string cross_compile_to_es(const std::vector<unsigned>& spirv) {
     if (spvc_context_parse_spirv(context, spirv.data(), spirv.size(), &ir) != SPVC_SUCCESS) {
         fail("could not read the SPIR-V");
     }
+    const spvc_backend backend = language == ShaderLanguage::hlsl  ? SPVC_BACKEND_HLSL
+                                 : language == ShaderLanguage::msl ? SPVC_BACKEND_MSL
+                                                                   : SPVC_BACKEND_GLSL;
     spvc_compiler compiler = nullptr;
     spvc_compiler_options options = nullptr;
-    if (spvc_context_create_compiler(context, SPVC_BACKEND_GLSL, ir,
-                                     SPVC_CAPTURE_MODE_TAKE_OWNERSHIP, &compiler) != SPVC_SUCCESS ||
+    if (spvc_context_create_compiler(context, backend, ir, SPVC_CAPTURE_MODE_TAKE_OWNERSHIP,
+                                     &compiler) != SPVC_SUCCESS ||
         spvc_compiler_create_compiler_options(compiler, &options) != SPVC_SUCCESS) {
         fail("could not set up");
     }
-    spvc_compiler_options_set_bool(options, SPVC_COMPILER_OPTION_GLSL_ES, SPVC_TRUE);
-    spvc_compiler_options_set_uint(options, SPVC_COMPILER_OPTION_GLSL_VERSION, 300);
+    if (language == ShaderLanguage::glsl_es) {
+        spvc_compiler_options_set_bool(options, SPVC_COMPILER_OPTION_GLSL_ES, SPVC_TRUE);
+        spvc_compiler_options_set_uint(options, SPVC_COMPILER_OPTION_GLSL_VERSION, 300);
+    } else if (language == ShaderLanguage::hlsl) {
+        spvc_compiler_options_set_uint(options, SPVC_COMPILER_OPTION_HLSL_SHADER_MODEL, 50);
+    } else {
+        spvc_compiler_options_set_uint(options, SPVC_COMPILER_OPTION_MSL_VERSION,
+                                       SPVC_MAKE_MSL_VERSION(2, 0, 0));
+    }
     spvc_compiler_install_compiler_options(compiler, options);
     const char* source = nullptr;
     if (spvc_compiler_compile(compiler, &source) != SPVC_SUCCESS) {
@@ -92,7 +138,17 @@ std::string cross_compile_to_es(const std::vector<unsigned>& spirv) {
 }  // namespace
 
 const char* shader_language_name(ShaderLanguage language) {
-    return language == ShaderLanguage::glsl ? "glsl" : "glsl-es";
+    switch (language) {
+        case ShaderLanguage::glsl:
+            return "glsl";
+        case ShaderLanguage::glsl_es:
+            return "glsl-es";
+        case ShaderLanguage::hlsl:
+            return "hlsl";
+        case ShaderLanguage::msl:
+            return "msl";
+    }
+    return "?";
 }
 
 ShaderLanguage shader_language_from_name(const std::string& name, const std::string& where) {
@@ -101,17 +157,13 @@ ShaderLanguage shader_language_from_name(const std::string& name, const std::str
             return l;
         }
     }
-    if (name == "hlsl" || name == "msl") {
-        throw Error(where + ": " + name +
-                    " is not offered yet: it allows no textures inside structs, and the shared "
-                    "code passes its baked data as structs of samplers (docs/integration.md); "
-                    "glsl and glsl-es are");
-    }
-    throw Error(where + ": expected glsl or glsl-es, got '" + name + "'");
+    throw Error(where + ": expected glsl, glsl-es, hlsl or msl, got '" + name + "'");
 }
 
-const char* shader_language_extension(ShaderLanguage) {
-    return ".glsl";
+const char* shader_language_extension(ShaderLanguage language) {
+    return language == ShaderLanguage::hlsl  ? ".hlsl"
+           : language == ShaderLanguage::msl ? ".metal"
+                                             : ".glsl";
 }
 
 const char* shader_stage_name(ShaderStage stage) {
@@ -149,9 +201,16 @@ std::string export_shader(Technique technique, const ShaderExportOptions& o) {
         const std::size_t end = glsl.source.find('\n') + 1;
         return glsl.source.substr(0, end) + header + glsl.source.substr(end);
     }
-    const std::string es = cross_compile_to_es(compile_to_spirv(glsl, o.stage));
-    const std::size_t end = es.find('\n') + 1;
-    return es.substr(0, end) + header + es.substr(end);
+    std::vector<unsigned> spirv = compile_to_spirv(glsl, o.stage);
+    if (o.language != ShaderLanguage::glsl_es) {
+        spirv = flatten_for_hlsl_and_msl(spirv);
+    }
+    const std::string source = cross_compile(spirv, o.language);
+    if (o.language != ShaderLanguage::glsl_es) {
+        return header + source;
+    }
+    const std::size_t end = source.find('\n') + 1;  // after #version
+    return source.substr(0, end) + header + source.substr(end);
 }
 
 }  // namespace parallax

@@ -1,11 +1,12 @@
 // One technique's GPU shader as one self-contained file for another engine's shading language
 // (issue 14, item 3; docs/integration.md, "Exported shaders"): the shared code and parallax's
 // glue assembled exactly as parallax compiles them (core/shader_sources.hpp). `glsl` is that
-// GLSL 4.50 itself, comments and all; `glsl-es` is it compiled to SPIR-V by glslang and written
-// back out by SPIRV-Cross as GLSL ES 3.00 (WebGL2: three.js, Babylon.js, PlayCanvas).
-// HLSL and Metal are not offered yet: both forbid textures inside structs, and the shared code
-// passes its baked data as structs of samplers (BakedData); SPIRV-Cross writes such code, but
-// it does not compile (docs/integration.md says what would).
+// GLSL 4.50 itself, comments and all. The others are it compiled to SPIR-V by glslang and written
+// back out by SPIRV-Cross: `glsl-es` as GLSL ES 3.00 (WebGL2: three.js, Babylon.js,
+// PlayCanvas), `hlsl` as HLSL shader model 5.0 (Unity, Unreal, O3DE, Falcor) and `msl` as Metal
+// 2.0. HLSL and Metal allow no textures inside structs, so for them every function is inlined
+// and the baked data's struct split into one variable per member first
+// (split_opaque_uniforms.hpp).
 #pragma once
 
 #include <string>
@@ -14,14 +15,13 @@
 
 namespace parallax {
 
-enum class ShaderLanguage { glsl, glsl_es };
+enum class ShaderLanguage { glsl, glsl_es, hlsl, msl };
 enum class ShaderStage { fragment, vertex };
 
-// "glsl", "glsl-es"; and back (throws Error "<where>: expected glsl or glsl-es, ..."; for hlsl
-// and msl it says why they are not offered).
+// "glsl", "glsl-es", "hlsl", "msl"; and back (throws Error "<where>: expected glsl, ...").
 const char* shader_language_name(ShaderLanguage language);
 ShaderLanguage shader_language_from_name(const std::string& name, const std::string& where);
-// ".glsl" (both dialects).
+// ".glsl" (both dialects), ".hlsl", ".metal".
 const char* shader_language_extension(ShaderLanguage language);
 // "fragment", "vertex"; and back.
 const char* shader_stage_name(ShaderStage stage);
