@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
@@ -61,11 +63,27 @@ Varyings edge_point(const Varyings& p, const Varyings& q, int k, int n) {
 // r = 0..rows run from A (row 0, a single point) to B-C (row `rows`, B-C's own points); row r
 // ends on A-B and on A-C at those edges' points round(r * segments / rows), which visits each
 // of them (rows >= both counts), so the triangle's boundary is exactly its edges' points.
+//
+// Where the three edges need different counts (the plane under a tiling that differs per axis,
+// the cylinder's side, any long triangle) the points inside a row (all rows but B-C's, which are
+// that edge's own) lie on the texel grid along the rows' axis: the uv axis along which B-C, and
+// so every row, runs furthest in texels. Their texel coordinate along it (texel corners on the
+// integers) is a multiple of 1 / m, m = ceil(vertices_per_texel), so at an even density every
+// texel centre the row passes gets a micro-vertex and the micro-mesh follows the bilinear
+// field's kinks there, never cutting a one-texel wall's top; the strips are zipped by that
+// coordinate, so points on the same grid value are joined. Spaced evenly between the row's ends,
+// as where the counts are equal, the points drifted off the grid with the ends: truth let rays
+// through grates' walls the field rose 12 % of the depth above (docs/truth.md, "Rows on the
+// texel grid"). Where the counts are equal the ends, and the evenly spaced points with them, are
+// on the grid already: that is the regular barycentric grid, which the VDM bake's flat surface
+// reproduces (vdm_bake_test.cpp), so it stays.
 struct TrianglePlan {
     int rotation = 0;
     int rows = 1;
-    int left = 1;   // segments of A-B
-    int right = 1;  // segments of A-C
+    int left = 1;          // segments of A-B
+    int right = 1;         // segments of A-C
+    bool on_grid = false;  // the edges' counts differ: the rows' inner points on the texel grid
+    int axis = 0;          // the rows' axis: 0 for u, 1 for v
 };
 
 // The end of a row on edge A-end: the edge point, and its weights on (A, B, C).
@@ -94,7 +112,10 @@ void check_density(float vertices_per_texel) {
 class Tessellator {
   public:
     Tessellator(const MicroMesh& mesh, glm::ivec2 texture_size, float vertices_per_texel)
-        : mesh_(mesh), texture_size_(texture_size), vertices_per_texel_(vertices_per_texel) {}
+        : mesh_(mesh),
+          texture_size_(texture_size),
+          vertices_per_texel_(vertices_per_texel),
+          grid_per_texel_(std::ceil(double(vertices_per_texel))) {}
 
     const Varyings& corner(std::size_t t, const TrianglePlan& p, int k) const {
         return mesh_.base_vertices[mesh_.base_triangles[t][(p.rotation + k) % 3]];
@@ -117,7 +138,51 @@ class Tessellator {
         p.left = counts[p.rotation];             // edge (A, B)
         p.right = counts[(p.rotation + 2) % 3];  // edge (C, A)
         p.rows = std::max(p.left, p.right);
+        p.on_grid = counts[0] != counts[1] || counts[1] != counts[2];
+        const glm::vec2 bc = (corner(t, p, 2).uv - corner(t, p, 1).uv) * glm::vec2(texture_size_);
+        p.axis = std::fabs(bc.y) > std::fabs(bc.x) ? 1 : 0;
         return p;
+    }
+
+    // Texel coordinate of v along `axis`: texel corners on the integers, centres halfway. The
+    // grid below is its multiples of 1 / m: with an even m it holds every centre and corner,
+    // with m = 1 the corners only, as the evenly spaced points did on the plane.
+    double cell(const Varyings& v, int axis) const {
+        return double(v.uv[axis]) * texture_size_[axis];
+    }
+
+    // The grid values strictly between a and b that a row from a to b holds: multiples of
+    // 1 / m, none closer to an end than 1e-3 / m (no sliver segments). `first` is the first
+    // one's multiple; the others follow it towards b.
+    struct GridSpan {
+        std::int64_t first = 0;
+        int count = 0;
+        int step = 1;  // +1 or -1: towards b
+    };
+    GridSpan grid_span(double a, double b) const {
+        const double m = grid_per_texel_;
+        constexpr double kMargin = 1e-3;
+        GridSpan g;
+        if (!(std::fabs(b - a) * m > kMargin)) {
+            return g;
+        }
+        g.step = b > a ? 1 : -1;
+        const double lo = std::min(a, b) * m, hi = std::max(a, b) * m;
+        const std::int64_t low = std::int64_t(std::floor(lo + kMargin)) + 1;
+        const std::int64_t high = std::int64_t(std::ceil(hi - kMargin)) - 1;
+        const std::int64_t count = high - low + 1;
+        if (count <= 0) {
+            return g;
+        }
+        if (count > kMaxMicroTriangles) {
+            throw Error(
+                fmt::format("truth: a row would need {} points, more than the "
+                            "micro-mesh's {} triangles",
+                            count, kMaxMicroTriangles));
+        }
+        g.count = int(count);
+        g.first = g.step > 0 ? low : high;
+        return g;
     }
 
     // The edge point that row r ends on, on A-C (right) or A-B: round(r * n / rows), in integers.
@@ -138,7 +203,12 @@ class Tessellator {
         if (r == 0) {
             return 0;
         }
-        return segments(row_end(t, p, r, false).point, row_end(t, p, r, true).point);
+        const RowEnd left = row_end(t, p, r, false);
+        const RowEnd right = row_end(t, p, r, true);
+        if (r == p.rows || !p.on_grid) {
+            return segments(left.point, right.point);
+        }
+        return grid_span(cell(left.point, p.axis), cell(right.point, p.axis)).count + 1;
     }
 
     // Point k of row r (which has `count` segments) and its weights on (A, B, C).
@@ -153,11 +223,21 @@ class Tessellator {
         if (k == count) {
             return right;
         }
-        const float s = float(k) / float(count);
         if (r == p.rows) {  // on B-C: that edge's own points
+            const float s = float(k) / float(count);
             return {edge_point(corner(t, p, 1), corner(t, p, 2), k, count),
                     glm::vec3(0.0f, 1.0f - s, s)};
         }
+        if (!p.on_grid) {
+            const glm::vec3 w =
+                left.weights + (right.weights - left.weights) * (float(k) / float(count));
+            return {blend(corner(t, p, 0), corner(t, p, 1), corner(t, p, 2), w), w};
+        }
+        const double a = cell(left.point, p.axis);
+        const double b = cell(right.point, p.axis);
+        const GridSpan g = grid_span(a, b);
+        const double at = double(g.first + std::int64_t(g.step) * (k - 1)) / grid_per_texel_;
+        const float s = float((at - a) / (b - a));
         const glm::vec3 w = left.weights + (right.weights - left.weights) * s;
         return {blend(corner(t, p, 0), corner(t, p, 1), corner(t, p, 2), w), w};
     }
@@ -166,10 +246,11 @@ class Tessellator {
     const MicroMesh& mesh_;
     glm::ivec2 texture_size_;
     float vertices_per_texel_;
+    double grid_per_texel_;  // m: the rows' points sit on multiples of 1 / m texel
 };
 
-// Row r's points (displaced) and the strip of triangles between it and row r + 1, zipped by
-// their parameters along the rows: every triangle has two points on one row and one on the
+// Row r's points (displaced) and the strip of triangles between it and row r + 1, zipped along
+// the rows (TrianglePlan says how): every triangle has two points on one row and one on the
 // other, wound like (A, B, C).
 void build_row(const Tessellator& tess, const TrianglePlan& p, const RowTask& task,
                const Scene& scene, MicroMesh& m) {
@@ -179,8 +260,10 @@ void build_row(const Tessellator& tess, const TrianglePlan& p, const RowTask& ta
     const int r = task.row;
     const RowEnd left = tess.row_end(t, p, r, false);
     const RowEnd right = tess.row_end(t, p, r, true);
+    std::vector<double> top_cells(std::size_t(task.segments) + 1);
     for (int k = 0; k <= task.segments; ++k) {
         const RowEnd g = tess.row_point(t, p, r, k, task.segments, left, right);
+        top_cells[std::size_t(k)] = tess.cell(g.point, p.axis);
         const float height = shader::textureLod(material, g.point.uv, 0.0f).a;
         // World units: the shell is depth_scale * uv_scale deep (docs/conventions.md).
         const glm::vec3 position =
@@ -211,11 +294,30 @@ void build_row(const Tessellator& tess, const TrianglePlan& p, const RowTask& ta
         *out++ = std::uint32_t(b);
         *out++ = std::uint32_t(c);
     };
+    // Whether the strip's next triangle takes the top row's next point: the one that comes
+    // first along the rows, by coordinate on the grid (the rows run the same way, both parallel
+    // to B-C), by parameter (i + 1) / n_top < (j + 1) / n_bottom off it.
+    std::vector<double> bottom_cells;
+    double toward = 1.0;
+    if (p.on_grid) {
+        const RowEnd next_left = tess.row_end(t, p, r + 1, false);
+        const RowEnd next_right = tess.row_end(t, p, r + 1, true);
+        for (int k = 0; k <= n_bottom; ++k) {
+            bottom_cells.push_back(tess.cell(
+                tess.row_point(t, p, r + 1, k, int(n_bottom), next_left, next_right).point,
+                p.axis));
+        }
+        toward = bottom_cells.back() >= bottom_cells.front() ? 1.0 : -1.0;
+    }
+    const auto top_first = [&](std::int64_t i, std::int64_t j) {
+        return p.on_grid ? toward * top_cells[std::size_t(i + 1)] <
+                               toward * bottom_cells[std::size_t(j + 1)]
+                         : (i + 1) * n_bottom < (j + 1) * n_top;
+    };
     std::int64_t i = 0;
     std::int64_t j = 0;
     while (i < n_top || j < n_bottom) {
-        // Advance along the row whose next point comes first: (i + 1) / n_top < (j + 1) / n_bottom.
-        if (j == n_bottom || (i < n_top && (i + 1) * n_bottom < (j + 1) * n_top)) {
+        if (j == n_bottom || (i < n_top && top_first(i, j))) {
             emit(top + i, bottom + j, top + i + 1);
             ++i;
         } else {

@@ -8,8 +8,9 @@
 // both triangles sharing it agree), and its points k / n_e are computed from the canonically
 // first endpoint, so both produce them bit for bit: no cracks. Inside, a triangle is cut into
 // rows parallel to its edge with the fewest segments (the rows' end points are the other two
-// edges' points; each row has as many segments as its texel extent needs), and each strip
-// between two rows is zipped into triangles. On a triangle whose three counts are equal (the
+// edges' points; each row has as many segments as its texel extent needs, its inner points on
+// the texel grid where the three edges' counts differ), and each strip between two rows is
+// zipped into triangles. On a triangle whose three counts are equal (the
 // plane's, the sphere's) that is the regular barycentric grid of n x n sub-triangles; on a long
 // thin one (the cylinder's side) it needs far fewer than n^2.
 //

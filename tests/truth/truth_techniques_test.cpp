@@ -5,11 +5,13 @@
 // rasterizer's pixels, frames and techniques.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "cpu/cpu_renderer.hpp"
+#include "eval/frame_renderer.hpp"
 #include "truth/truth_renderer.hpp"
 #include "truth/truth_scenes.hpp"
 
@@ -145,6 +147,56 @@ TEST(TruthTechniques, TilingThatDiffersPerAxisKeepsTheExactHits) {
         });
         EXPECT_GT(a.compared, 300) << tiling.y;
         EXPECT_LT(a.worst_texels, 0.05) << tiling.y;
+    }
+}
+
+// One-texel walls under a tiling that differs per axis: the plane's base edges then need
+// different segment counts, and truth's rows once spaced their points evenly between ends that
+// drifted off the texel grid, so the micro-mesh cut the walls' tops and truth saw through them
+// where maxmip, exact on the bilinear field, hit them. The rows' points now sit on the texel
+// grid there (truth/micro_mesh.cpp), and a tiling that differs per axis is measured as well as
+// a uniform one. The share of pixels more than a texel apart (64² grates, 15°, 320×180) under
+// 1,4 and 4,1 against 2,2's: before 2.05 % and 2.19 % against 1.05 %; now printed below. What
+// 2,2 keeps is rays that skim a wall's top within the chord's sag, at any tiling.
+double share_over_a_texel(glm::vec2 tiling) {
+    SceneDescription d = plane_view(30.0f, 15.0f);
+    d.width = 320;
+    d.height = 180;
+    d.depth_scale = 0.05f;
+    d.material.builtin = "grates";
+    d.material.builtin_size = 64;
+    d.uv_tiling = tiling;
+    d.technique = Technique::maxmip;
+    FrameRenderer renderer(Backend::cpu, {}, BakeSettings{.log = nullptr});
+    Scene scene = build_scene(d);
+    renderer.attach_baked_data(scene);
+    const Frame maxmip = renderer.render(scene);
+    Scene truth_scene = scene;
+    truth_scene.description.technique = Technique::truth;
+    const Frame truth = renderer.render(truth_scene);
+    int compared = 0;
+    int over = 0;
+    for (std::size_t i = 0; i < truth.mask.size(); ++i) {
+        if (truth.mask[i] == 0.0f || maxmip.mask[i] == 0.0f) {
+            continue;
+        }
+        const double du = wrapped_texels(maxmip.u[i], truth.u[i], 64);
+        const double dv = wrapped_texels(maxmip.v[i], truth.v[i], 64);
+        over += std::sqrt(du * du + dv * dv) > 1.0 ? 1 : 0;
+        ++compared;
+    }
+    EXPECT_GT(compared, 5000) << tiling.x << "," << tiling.y;  // measured 7300
+    return double(over) / compared;
+}
+
+TEST(TruthTechniques, OneTexelWallsUnderATilingThatDiffersPerAxis) {
+    const double uniform = share_over_a_texel({2.0f, 2.0f});
+    for (const glm::vec2 tiling : {glm::vec2(1.0f, 4.0f), glm::vec2(4.0f, 1.0f)}) {
+        const double share = share_over_a_texel(tiling);
+        std::printf("%g,%g: %.2f %% over a texel (2,2: %.2f %%)\n", tiling.x, tiling.y,
+                    100.0 * share, 100.0 * uniform);
+        // Half a percentage point over the uniform tiling's: the drifting rows added 1.0-1.1.
+        EXPECT_LT(share, uniform + 0.005) << tiling.x << "," << tiling.y;
     }
 }
 
