@@ -64,29 +64,29 @@ std::vector<unsigned> compile_to_spirv(const AssembledGlsl& glsl, ShaderStage st
 // members a variable of its own. The module is not validated first: OpenGL's loose uniforms
 // hold bools, which the validator's Vulkan-minded rule refuses and both back ends accept.
 std::vector<unsigned> flatten_for_hlsl_and_msl(const std::vector<unsigned>& spirv) {
-    spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
-    std::string messages;
-    optimizer.SetMessageConsumer(
-        [&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
-            messages += std::string(message) + "\n";
-        });
-    optimizer.RegisterLegalizationPasses();
-    spvtools::OptimizerOptions options;
-    options.set_run_validator(false);
-    std::vector<unsigned> legal;
-    if (!optimizer.Run(spirv.data(), spirv.size(), &legal, options)) {
-        throw Error("export: SPIRV-Tools could not legalize the shader: " + messages);
-    }
+    // One optimizer run; `what` names it in the error, with SPIRV-Tools' own messages.
+    const auto run = [](const std::vector<unsigned>& in, const char* what, const auto& add_passes) {
+        spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
+        std::string messages;
+        optimizer.SetMessageConsumer(
+            [&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
+                messages += std::string(message) + "\n";
+            });
+        add_passes(optimizer);
+        spvtools::OptimizerOptions options;
+        options.set_run_validator(false);
+        std::vector<unsigned> out;
+        if (!optimizer.Run(in.data(), in.size(), &out, options)) {
+            throw Error(std::string("export: SPIRV-Tools could not ") + what + ": " + messages);
+        }
+        return out;
+    };
+    const std::vector<unsigned> legal =
+        run(spirv, "legalize the shader", [](auto& o) { o.RegisterLegalizationPasses(); });
     // The split leaves the struct types unused; dead-code elimination takes them away, so the
     // output declares no struct of textures.
-    spvtools::Optimizer cleanup(SPV_ENV_UNIVERSAL_1_0);
-    cleanup.RegisterPass(spvtools::CreateAggressiveDCEPass());
-    const std::vector<unsigned> split = split_opaque_struct_uniforms(legal);
-    std::vector<unsigned> clean;
-    if (!cleanup.Run(split.data(), split.size(), &clean, options)) {
-        throw Error("export: SPIRV-Tools could not tidy the split shader: " + messages);
-    }
-    return clean;
+    return run(split_opaque_struct_uniforms(legal), "tidy the split shader",
+               [](auto& o) { o.RegisterPass(spvtools::CreateAggressiveDCEPass()); });
 }
 
 // SPIR-V as GLSL ES 3.00, HLSL (shader model 5.0) or Metal (MSL 2.0) through SPIRV-Cross's C

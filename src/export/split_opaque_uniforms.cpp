@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <map>
-#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -116,6 +115,7 @@ struct Declarations {
     std::unordered_set<std::uint32_t> int_types;
     std::unordered_map<std::uint32_t, std::string> name;
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::string> member_name;
+    std::unordered_map<std::uint32_t, std::uint32_t> binding, descriptor_set;  // OpDecorate's
 
     // A struct type that holds a sampler somewhere inside: an access chain must go deeper.
     bool is_split(std::uint32_t type) const {
@@ -133,6 +133,13 @@ Declarations read_declarations(const Module& m) {
                 break;
             case spv::OpMemberName:
                 d.member_name[{w[1], w[2]}] = read_string(w, 3);
+                break;
+            case spv::OpDecorate:
+                if (w[2] == spv::DecorationBinding) {
+                    d.binding[w[1]] = w[3];
+                } else if (w[2] == spv::DecorationDescriptorSet) {
+                    d.descriptor_set[w[1]] = w[3];
+                }
                 break;
             case spv::OpTypeImage:
             case spv::OpTypeSampler:
@@ -188,7 +195,6 @@ struct SplitUniform {
     std::uint32_t type = 0;  // the struct
     std::string name;
     std::map<std::vector<std::uint32_t>, Leaf> leaves;
-    std::optional<std::uint32_t> binding, set;  // its decorations
 };
 
 void add_leaves(const Declarations& d, std::uint32_t type, std::vector<std::uint32_t>& path,
@@ -304,13 +310,8 @@ std::vector<std::uint32_t> split_opaque_struct_uniforms(const std::vector<std::u
     // first type, pointer types and variables after every other global (their types all precede).
     std::vector<Instruction> names, decorations, globals;
     for (auto& [variable, split] : splits) {
-        for (const Instruction& i : rewritten) {
-            const std::vector<std::uint32_t>& w = i.words;
-            if (i.opcode() == spv::OpDecorate && w[1] == variable &&
-                (w[2] == spv::DecorationBinding || w[2] == spv::DecorationDescriptorSet)) {
-                (w[2] == spv::DecorationBinding ? split.binding : split.set) = w[3];
-            }
-        }
+        const auto binding = d.binding.find(variable);
+        const auto set = d.descriptor_set.find(variable);
         for (auto& [path, leaf] : split.leaves) {
             if (leaf.variable == 0) {
                 continue;
@@ -319,16 +320,16 @@ std::vector<std::uint32_t> split_opaque_struct_uniforms(const std::vector<std::u
             const std::vector<std::uint32_t> text = string_words(leaf.name);
             name.insert(name.end(), text.begin(), text.end());
             names.push_back(make_instruction(spv::OpName, std::move(name), {1}));
-            if (leaf.sampler_index >= 0 && split.binding) {
+            if (leaf.sampler_index >= 0 && binding != d.binding.end()) {
                 decorations.push_back(
                     make_instruction(spv::OpDecorate,
                                      {leaf.variable, spv::DecorationBinding,
-                                      *split.binding + std::uint32_t(leaf.sampler_index)},
+                                      binding->second + std::uint32_t(leaf.sampler_index)},
                                      {1}));
             }
-            if (leaf.sampler_index >= 0 && split.set) {
+            if (leaf.sampler_index >= 0 && set != d.descriptor_set.end()) {
                 decorations.push_back(make_instruction(
-                    spv::OpDecorate, {leaf.variable, spv::DecorationDescriptorSet, *split.set},
+                    spv::OpDecorate, {leaf.variable, spv::DecorationDescriptorSet, set->second},
                     {1}));
             }
             const auto found = d.pointer.find({spv::StorageClassUniformConstant, leaf.type});

@@ -260,10 +260,13 @@ void build_row(const Tessellator& tess, const TrianglePlan& p, const RowTask& ta
     const int r = task.row;
     const RowEnd left = tess.row_end(t, p, r, false);
     const RowEnd right = tess.row_end(t, p, r, true);
-    std::vector<double> top_cells(std::size_t(task.segments) + 1);
+    // The points' coordinates along the rows' axis, for the zip on the grid (top_first below).
+    std::vector<double> top_cells;
     for (int k = 0; k <= task.segments; ++k) {
         const RowEnd g = tess.row_point(t, p, r, k, task.segments, left, right);
-        top_cells[std::size_t(k)] = tess.cell(g.point, p.axis);
+        if (p.on_grid) {
+            top_cells.push_back(tess.cell(g.point, p.axis));
+        }
         const float height = shader::textureLod(material, g.point.uv, 0.0f).a;
         // World units: the shell is depth_scale * uv_scale deep (docs/conventions.md).
         const glm::vec3 position =
