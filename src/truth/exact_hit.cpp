@@ -116,4 +116,25 @@ std::optional<SurfacePoint> exact_surface_hit(const Varyings& a, const Varyings&
     return std::nullopt;
 }
 
+double height_above_surface(const Varyings& a, const Varyings& b, const Varyings& c,
+                            const Texture2D& texture, double depth_scale, glm::dvec3 w,
+                            glm::dvec3 point) {
+    const auto blend3 = [&](glm::vec3 x, glm::vec3 y, glm::vec3 z) {
+        return glm::dvec3(x) * w.x + glm::dvec3(y) * w.y + glm::dvec3(z) * w.z;
+    };
+    const glm::dvec3 normal = blend3(a.normal, b.normal, c.normal);
+    const double length = glm::length(normal);
+    if (!(length > 0.0)) {
+        return 0.0;
+    }
+    const glm::dvec3 n = normal / length;
+    const glm::dvec2 uv = glm::dvec2(a.uv) * w.x + glm::dvec2(b.uv) * w.y + glm::dvec2(c.uv) * w.z;
+    const double k =
+        (double(a.uv_scale) * w.x + double(b.uv_scale) * w.y + double(c.uv_scale) * w.z) *
+        depth_scale;
+    const glm::dvec3 surface = blend3(a.world_position, b.world_position, c.world_position) -
+                               n * ((1.0 - bilinear_height(texture, uv).d) * k);
+    return glm::dot(point - surface, n);
+}
+
 }  // namespace parallax

@@ -43,19 +43,48 @@ Varyings lerp(const Varyings& p, const Varyings& q, float t) {
     return r;
 }
 
-// The point k / n of the way from p to q (0 <= k <= n), computed from the canonically first
-// endpoint, so the two triangles sharing the edge get bit-identical varyings (no cracks).
-Varyings edge_point(const Varyings& p, const Varyings& q, int k, int n) {
-    if (k == 0) {
-        return p;
+// The texel coordinate of uv along `axis` (texel corners on the integers, centres halfway).
+double texel_coordinate(glm::vec2 uv, int axis, glm::ivec2 texture_size) {
+    return double(uv[axis]) * texture_size[axis];
+}
+
+// The axis along which an edge from uv_p to uv_q runs furthest in texels (u on a tie):
+// symmetric in p and q.
+int major_axis(glm::vec2 uv_p, glm::vec2 uv_q, glm::ivec2 texture_size) {
+    const glm::vec2 d = uv_q - uv_p;
+    return std::fabs(double(d.y)) * texture_size.y > std::fabs(double(d.x)) * texture_size.x ? 1
+                                                                                             : 0;
+}
+
+// The grid values strictly between texel coordinates a and b (docs/truth.md, "Density"):
+// multiples of 1 / m, none closer to an end than 1e-3 / m (no sliver segments). `first` is the
+// first one's multiple; the others follow it towards b. Symmetric: from b to a it holds the
+// same values.
+struct GridSpan {
+    std::int64_t first = 0;
+    std::int64_t count = 0;
+    int step = 1;  // +1 or -1: towards b
+};
+
+GridSpan grid_span(double a, double b, double m) {
+    constexpr double kMargin = 1e-3;
+    GridSpan g;
+    if (!(std::fabs(b - a) * m > kMargin)) {
+        return g;
     }
-    if (k == n) {
-        return q;
-    }
-    if (precedes(q, p)) {
-        return lerp(q, p, float(n - k) / float(n));
-    }
-    return lerp(p, q, float(k) / float(n));
+    g.step = b > a ? 1 : -1;
+    const double lo = std::min(a, b) * m, hi = std::max(a, b) * m;
+    const std::int64_t low = std::int64_t(std::floor(lo + kMargin)) + 1;
+    const std::int64_t high = std::int64_t(std::ceil(hi - kMargin)) - 1;
+    g.count = std::max<std::int64_t>(0, high - low + 1);
+    g.first = g.step > 0 ? low : high;
+    return g;
+}
+
+// The grid points per texel: m = ceil(vertices_per_texel), so a micro-edge spans at most
+// 1 / vertices_per_texel texel, and at an even m every texel centre is on the grid.
+double grid_per_texel(float vertices_per_texel) {
+    return std::ceil(double(vertices_per_texel));
 }
 
 // One base triangle's layout. Corners A, B, C are its corners rotation, rotation + 1 and
@@ -115,7 +144,7 @@ class Tessellator {
         : mesh_(mesh),
           texture_size_(texture_size),
           vertices_per_texel_(vertices_per_texel),
-          grid_per_texel_(std::ceil(double(vertices_per_texel))) {}
+          grid_per_texel_(grid_per_texel(vertices_per_texel)) {}
 
     const Varyings& corner(std::size_t t, const TrianglePlan& p, int k) const {
         return mesh_.base_vertices[mesh_.base_triangles[t][(p.rotation + k) % 3]];
@@ -146,43 +175,48 @@ class Tessellator {
 
     // Texel coordinate of v along `axis`: texel corners on the integers, centres halfway. The
     // grid below is its multiples of 1 / m: with an even m it holds every centre and corner,
-    // with m = 1 the corners only, as the evenly spaced points did on the plane.
+    // with m = 1 the corners only.
     double cell(const Varyings& v, int axis) const {
-        return double(v.uv[axis]) * texture_size_[axis];
+        return texel_coordinate(v.uv, axis, texture_size_);
     }
 
-    // The grid values strictly between a and b that a row from a to b holds: multiples of
-    // 1 / m, none closer to an end than 1e-3 / m (no sliver segments). `first` is the first
-    // one's multiple; the others follow it towards b.
-    struct GridSpan {
-        std::int64_t first = 0;
-        int count = 0;
-        int step = 1;  // +1 or -1: towards b
-    };
     GridSpan grid_span(double a, double b) const {
-        const double m = grid_per_texel_;
-        constexpr double kMargin = 1e-3;
-        GridSpan g;
-        if (!(std::fabs(b - a) * m > kMargin)) {
-            return g;
-        }
-        g.step = b > a ? 1 : -1;
-        const double lo = std::min(a, b) * m, hi = std::max(a, b) * m;
-        const std::int64_t low = std::int64_t(std::floor(lo + kMargin)) + 1;
-        const std::int64_t high = std::int64_t(std::ceil(hi - kMargin)) - 1;
-        const std::int64_t count = high - low + 1;
-        if (count <= 0) {
-            return g;
-        }
-        if (count > kMaxMicroTriangles) {
+        const GridSpan g = parallax::grid_span(a, b, grid_per_texel_);
+        if (g.count > kMaxMicroTriangles) {
             throw Error(
                 fmt::format("truth: a row would need {} points, more than the "
                             "micro-mesh's {} triangles",
-                            count, kMaxMicroTriangles));
+                            g.count, kMaxMicroTriangles));
         }
-        g.count = int(count);
-        g.first = g.step > 0 ? low : high;
         return g;
+    }
+
+    // Point k of the n segments from p to q, and its parameter along p to q: where the edge
+    // crosses the k-th grid value of its major axis (edge_segments). Computed from the
+    // canonically first endpoint, so the two triangles sharing the edge get bit-identical
+    // varyings (no cracks).
+    struct EdgePoint {
+        Varyings point;
+        float s;  // from p (0) to q (1)
+    };
+    EdgePoint edge_point(const Varyings& p, const Varyings& q, int k, int n) const {
+        if (k == 0) {
+            return {p, 0.0f};
+        }
+        if (k == n) {
+            return {q, 1.0f};
+        }
+        const bool from_q = precedes(q, p);
+        const Varyings& first = from_q ? q : p;
+        const Varyings& last = from_q ? p : q;
+        const int axis = major_axis(first.uv, last.uv, texture_size_);
+        const double a = cell(first, axis);
+        const double b = cell(last, axis);
+        const GridSpan g = grid_span(a, b);
+        const int index = from_q ? n - k : k;
+        const double at = double(g.first + std::int64_t(g.step) * (index - 1)) / grid_per_texel_;
+        const float t = float((at - a) / (b - a));
+        return {lerp(first, last, t), from_q ? 1.0f - t : t};
     }
 
     // The edge point that row r ends on, on A-C (right) or A-B: round(r * n / rows), in integers.
@@ -193,10 +227,10 @@ class Tessellator {
 
     RowEnd row_end(std::size_t t, const TrianglePlan& p, int r, bool right) const {
         const int n = right ? p.right : p.left;
-        const int k = row_end_index(p, r, right);
-        const float s = float(k) / float(n);
-        return {edge_point(corner(t, p, 0), corner(t, p, right ? 2 : 1), k, n),
-                right ? glm::vec3(1.0f - s, 0.0f, s) : glm::vec3(1.0f - s, s, 0.0f)};
+        const EdgePoint e =
+            edge_point(corner(t, p, 0), corner(t, p, right ? 2 : 1), row_end_index(p, r, right), n);
+        return {e.point,
+                right ? glm::vec3(1.0f - e.s, 0.0f, e.s) : glm::vec3(1.0f - e.s, e.s, 0.0f)};
     }
 
     int row_segments(std::size_t t, const TrianglePlan& p, int r) const {
@@ -208,7 +242,7 @@ class Tessellator {
         if (r == p.rows || !p.on_grid) {
             return segments(left.point, right.point);
         }
-        return grid_span(cell(left.point, p.axis), cell(right.point, p.axis)).count + 1;
+        return int(grid_span(cell(left.point, p.axis), cell(right.point, p.axis)).count) + 1;
     }
 
     // Point k of row r (which has `count` segments) and its weights on (A, B, C).
@@ -224,9 +258,8 @@ class Tessellator {
             return right;
         }
         if (r == p.rows) {  // on B-C: that edge's own points
-            const float s = float(k) / float(count);
-            return {edge_point(corner(t, p, 1), corner(t, p, 2), k, count),
-                    glm::vec3(0.0f, 1.0f - s, s)};
+            const EdgePoint e = edge_point(corner(t, p, 1), corner(t, p, 2), k, count);
+            return {e.point, glm::vec3(0.0f, 1.0f - e.s, e.s)};
         }
         if (!p.on_grid) {
             const glm::vec3 w =
@@ -388,20 +421,20 @@ std::vector<Varyings> world_vertices(const Scene& scene) {
 
 int edge_segments(glm::vec2 uv_p, glm::vec2 uv_q, glm::ivec2 texture_size,
                   float vertices_per_texel) {
-    const glm::vec2 d = uv_q - uv_p;  // exactly -(uv_p - uv_q): the count is symmetric
-    const double extent =
-        std::max(std::fabs(double(d.x)) * texture_size.x, std::fabs(double(d.y)) * texture_size.y) *
-        vertices_per_texel;
-    if (!(extent <= double(kMaxMicroTriangles))) {
+    const int axis = major_axis(uv_p, uv_q, texture_size);
+    const double a = texel_coordinate(uv_p, axis, texture_size);
+    const double b = texel_coordinate(uv_q, axis, texture_size);
+    const double m = grid_per_texel(vertices_per_texel);
+    if (!(std::fabs(b - a) * m <= double(kMaxMicroTriangles))) {
         throw Error(fmt::format(
             "truth: a base edge from uv ({}, {}) to ({}, {}) would need {} segments, more than "
             "the micro-mesh's {} triangles",
-            uv_p.x, uv_p.y, uv_q.x, uv_q.y, extent, kMaxMicroTriangles));
+            uv_p.x, uv_p.y, uv_q.x, uv_q.y, std::fabs(b - a) * m, kMaxMicroTriangles));
     }
-    // A segment may exceed 1 / vertices_per_texel texel by 1e-3 texel, so that float noise in
-    // interpolated uvs (an extent of 48.00001) does not add a segment: the plane's rows then
-    // make exactly the regular grid.
-    return std::max(1, int(std::ceil(extent - 1e-3)));
+    // One segment more than the grid values strictly inside: an edge whose ends lie on the
+    // grid (the plane's) gets extent * m, as evenly spaced points would; float noise within
+    // 1e-3 / m of an end (an extent of 48.00001) adds none.
+    return int(grid_span(a, b, m).count) + 1;
 }
 
 std::int64_t MicroMesh::memory_bytes() const {

@@ -4,9 +4,10 @@
 // its unit interpolated normal by -(1 - D(uv)) * depth_scale * uv_scale world units, D the
 // bilinear level-0 height the techniques sample.
 //
-// Tessellation: each base edge gets its own segment count n_e (from its texel extent alone, so
-// both triangles sharing it agree), and its points k / n_e are computed from the canonically
-// first endpoint, so both produce them bit for bit: no cracks. Inside, a triangle is cut into
+// Tessellation: each base edge gets its own points (from its uv alone, so both triangles sharing
+// it agree): its ends and where it crosses the texel grid (multiples of 1 / ceil(vertices_per_
+// texel) texel) along its major axis, computed from the canonically first endpoint, so both
+// produce them bit for bit: no cracks. Inside, a triangle is cut into
 // rows parallel to its edge with the fewest segments (the rows' end points are the other two
 // edges' points; each row has as many segments as its texel extent needs, its inner points on
 // the texel grid where the three edges' counts differ), and each strip between two rows is
@@ -73,8 +74,10 @@ struct MicroMesh {
 // (src/cpu/coarse_surface.cpp, transform_mesh), without the projection.
 std::vector<Varyings> world_vertices(const Scene& scene);
 
-// Segments of a base edge from uv_p to uv_q: ceil(vertices_per_texel * its extent in level-0
-// texels along u or along v, whichever is larger), at least 1. Symmetric in p and q.
+// Segments of a base edge from uv_p to uv_q: one more than the grid values, multiples of
+// 1 / ceil(vertices_per_texel) level-0 texel (corners on the integers), strictly between its
+// ends along the axis it runs furthest on (u on a tie), none within 1e-3 of a step of an end.
+// Symmetric in p and q.
 int edge_segments(glm::vec2 uv_p, glm::vec2 uv_q, glm::ivec2 texture_size,
                   float vertices_per_texel);
 

@@ -184,6 +184,21 @@ float hidden_fraction(RTCScene scene, const Light& light, const std::vector<glm:
 struct SurfaceHit {
     MicroMesh::BasePoint base;  // where on the base mesh
     glm::vec3 point;            // world space
+    // A face's micro-hit with no surface near it (Newton's method found none): how far the
+    // micro-hit lies outside the surface along its normal, as a fraction of the shell's depth.
+    // Positive where the chord runs above the surface and the ray, between the two, may pass
+    // over (a wall's top whose cell the chord spans). NaN where the hit is refined or a wall.
+    double unrefined_above = std::numeric_limits<double>::quiet_NaN();
+
+    // A chord hit the ray may pass over: far enough above the surface that float rounding of
+    // the micro-vertices (1e-7 world units at unit coordinates, 2e-6 of a 0.05 shell) cannot
+    // put it there, so a chord that is the surface (a flat cell) never counts.
+    bool may_pass_over() const { return unrefined_above > kPassOverDepth; }
+    // Where such a ray leaves the micro-mesh again: not clearly below the surface (near a
+    // cell's edge the chord meets the surface, and the gap closes).
+    bool lets_out() const { return unrefined_above > -kPassOverDepth; }
+
+    static constexpr double kPassOverDepth = 1e-4;
 };
 
 SurfaceHit surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::vec3 eye,
@@ -194,13 +209,26 @@ SurfaceHit surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::v
         return hit;  // a crease wall: flat by definition
     }
     const glm::uvec3& corners = m.base_triangles[hit.base.triangle];
-    const std::optional<SurfacePoint> exact = exact_surface_hit(
-        m.base_vertices[corners[0]], m.base_vertices[corners[1]], m.base_vertices[corners[2]],
-        scene.texture, scene.description.depth_scale, glm::dvec3(eye), glm::dvec3(direction),
-        {glm::dvec3(hit.base.weights), double(t)});
+    const Varyings& a = m.base_vertices[corners[0]];
+    const Varyings& b = m.base_vertices[corners[1]];
+    const Varyings& c = m.base_vertices[corners[2]];
+    const double depth_scale = scene.description.depth_scale;
+    const std::optional<SurfacePoint> exact =
+        exact_surface_hit(a, b, c, scene.texture, depth_scale, glm::dvec3(eye),
+                          glm::dvec3(direction), {glm::dvec3(hit.base.weights), double(t)});
     if (exact) {
         hit.base.weights = glm::vec3(exact->weights);
         hit.point = glm::vec3(glm::dvec3(eye) + glm::dvec3(direction) * exact->t);
+        return hit;
+    }
+    const glm::dvec3 w(hit.base.weights);
+    const double shell =
+        (double(a.uv_scale) * w.x + double(b.uv_scale) * w.y + double(c.uv_scale) * w.z) *
+        depth_scale;
+    if (shell > 0.0) {  // else no displacement (a sphere's pole): nothing to pass over
+        hit.unrefined_above =
+            height_above_surface(a, b, c, scene.texture, depth_scale, w, glm::dvec3(hit.point)) /
+            shell;
     }
     return hit;
 }
@@ -213,10 +241,8 @@ SurfaceHit surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::v
 // (for rays that only add to the colour of a frame without shadows in it).
 CoveredPixel shade_hit(const Scene& scene, const TruthScene::Impl& truth, RTCScene rtc_scene,
                        shader::sampler2D material, const shader::ShadingInputs& shading,
-                       const std::vector<glm::vec3>& disk, glm::vec3 eye, glm::vec3 direction,
-                       std::uint32_t primitive, float u, float v, float t, float lod,
-                       bool trace_shadow) {
-    const SurfaceHit hit = surface_hit(truth, scene, eye, direction, primitive, u, v, t);
+                       const std::vector<glm::vec3>& disk, glm::vec3 eye, std::uint32_t primitive,
+                       float u, float v, const SurfaceHit& hit, float lod, bool trace_shadow) {
     const Varyings base = truth.mesh.base_varyings(hit.base);
     const glm::vec3 point = hit.point;
     glm::vec3 corner[3];
@@ -264,17 +290,84 @@ struct TruthPass {
     std::vector<glm::vec3> disk;  // the light's disk_shadow_directions
 };
 
-// The primary ray through `point` (pixels, as PixelRays::direction); false on a miss.
-bool trace_primary(const TruthPass& pass, glm::dvec2 point, RTCRayHit& ray) {
-    const glm::vec3 direction = pass.rays.direction(point);
-    ray = make_ray_hit(pass.rays.eye(), direction, pass.rays.near_distance(direction));
-    return intersect(pass.rtc_scene, ray);
+// A primary ray's micro-mesh hit and the surface point it stands for.
+struct PrimaryHit {
+    RTCRayHit ray;
+    SurfaceHit surface;
+};
+
+// Chords a primary ray may pass over (SurfaceHit::may_pass_over) before the hit it keeps: each
+// costs two more Embree rays (its exit and what lies beyond), and a grazing ray may skim four
+// walls' tops. Past that the last micro-hit stands, as every micro-hit did before rays passed
+// over chords.
+constexpr int kMaxPassesOver = 4;
+
+// Whether a ray along `direction` crosses micro-triangle `primitive` from the micro-mesh's
+// inside to its outside: micro-triangles are wound counter-clockwise seen from outside, like
+// the base mesh.
+bool leaves_through(const MicroMesh& m, std::uint32_t primitive, glm::vec3 direction) {
+    glm::vec3 c[3];
+    micro_triangle(m, primitive, c);
+    return glm::dot(glm::cross(c[1] - c[0], c[2] - c[0]), direction) > 0.0f;
 }
 
-CoveredPixel shade(const TruthPass& pass, const RTCRayHit& ray, float lod, bool trace_shadow) {
-    const glm::vec3 direction(ray.ray.dir_x, ray.ray.dir_y, ray.ray.dir_z);
+// The primary ray through `point` (pixels, as PixelRays::direction), on past the chords it
+// passes over; false on a miss. A chord hit passes over only if the ray's next crossing leaves
+// the micro-mesh with no surface near it, not below the surface there: the ray ran between
+// chord and surface. Otherwise (it goes on into the solid, where the surface it meets has no
+// micro-mesh of its own, or its way out is a wall, or meets the surface) the micro-hit stands.
+bool trace_primary(const TruthPass& pass, glm::dvec2 point, PrimaryHit& hit) {
+    const glm::vec3 eye = pass.rays.eye();
+    const glm::vec3 direction = pass.rays.direction(point);
+    const auto cast = [&](float tnear, RTCRayHit& ray) {
+        ray = make_ray_hit(eye, direction, tnear);
+        return intersect(pass.rtc_scene, ray);
+    };
+    // The next crossing after `ray`'s hit: from 2^-20 of its distance on (8 ulps, beyond the
+    // rounding of Embree's t), and past that triangle again should it still be met. Small,
+    // because a ray skimming a fold between two micro-triangles leaves a few 1e-6 of its
+    // distance after it entered (measured: 3.6e-6 at 1280x720, 512²; 2^-17 skipped the exit).
+    const auto next_crossing = [&](const RTCRayHit& ray, RTCRayHit& next) {
+        float tnear = ray.ray.tfar;
+        for (int tries = 0; tries < 2; ++tries) {
+            tnear *= 1.0f + std::ldexp(1.0f, -20);
+            if (!cast(tnear, next)) {
+                return false;
+            }
+            if (next.hit.primID != ray.hit.primID) {
+                break;
+            }
+            tnear = next.ray.tfar;
+        }
+        return true;
+    };
+    const auto resolve = [&](const RTCRayHit& ray) {
+        const RTCHit& h = ray.hit;
+        return surface_hit(pass.truth, pass.scene, eye, direction, h.primID, h.u, h.v,
+                           ray.ray.tfar);
+    };
+    if (!cast(pass.rays.near_distance(direction), hit.ray)) {
+        return false;
+    }
+    hit.surface = resolve(hit.ray);
+    for (int passed = 0; passed < kMaxPassesOver && hit.surface.may_pass_over(); ++passed) {
+        RTCRayHit exit;
+        if (!next_crossing(hit.ray, exit) ||
+            !leaves_through(pass.truth.mesh, exit.hit.primID, direction) ||
+            !resolve(exit).lets_out()) {
+            return true;
+        }
+        if (!next_crossing(exit, hit.ray)) {
+            return false;  // over the last wall and out of the shell
+        }
+        hit.surface = resolve(hit.ray);
+    }
+    return true;
+}
+
+CoveredPixel shade(const TruthPass& pass, const PrimaryHit& hit, float lod, bool trace_shadow) {
     return shade_hit(pass.scene, pass.truth, pass.rtc_scene, pass.material, pass.shading, pass.disk,
-                     pass.rays.eye(), direction, ray.hit.primID, ray.hit.u, ray.hit.v, ray.ray.tfar,
+                     pass.rays.eye(), hit.ray.hit.primID, hit.ray.hit.u, hit.ray.hit.v, hit.surface,
                      lod, trace_shadow);
 }
 
@@ -289,7 +382,7 @@ glm::vec3 antialiased_color(const TruthPass& pass, int x, int y, int spp,
     for (int j = 0; j < spp; ++j) {
         for (int i = 0; i < spp; ++i) {
             const glm::dvec2 point(x + (i + 0.5) / spp, y + (j + 0.5) / spp);
-            RTCRayHit ray;
+            PrimaryHit ray;
             if (!trace_primary(pass, point, ray)) {
                 sum += glm::vec3(kBackground[0], kBackground[1], kBackground[2]);
                 continue;
@@ -336,7 +429,7 @@ void render_truth(const Scene& scene, const TruthScene& truth, Frame& frame,
             for (int x = tile.rect.x0; x < tile.rect.x1; ++x) {
                 const std::size_t i = std::size_t(y) * width + x;
                 // The AOVs (and with spp 1 the colour) from the pixel-centre ray.
-                RTCRayHit ray;
+                PrimaryHit ray;
                 if (!trace_primary(pass, glm::dvec2(x + 0.5, y + 0.5), ray)) {
                     write_background(frame, i);
                 } else {

@@ -3,6 +3,7 @@
 // density is already as good as it gets for the techniques' errors (which are texels).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -49,6 +50,39 @@ TEST(TruthConvergence, DoublingTheDensityMovesHitsByLittle) {
     // 0.0075), room for the far pixels, whose rays are lower and turn height error into more.
     EXPECT_LT(mean, 0.005);
     EXPECT_LT(p99, 0.02);
+}
+
+// One-texel walls on a curved mesh whose base quads do not span whole texels (the torus: 24 x 12
+// quads over 64 x 32 texels per tile), at a grazing 15°. The micro-vertices must sit on the
+// texel grid, the edges' points included (micro_mesh.cpp, edge_point), or the rows run between
+// the texel centres, cut the walls' tops and let rays through that a finer mesh stops:
+// with evenly spaced edge points 1.7 % of the pixels were more than a texel apart between
+// densities 2 and 6 (77 of 4440; 64 before rays passed over chords), on the grid 0.09 %
+// (4 of 4456).
+TEST(TruthConvergence, OneTexelWallsOnTheTorusAgreeAcrossDensities) {
+    SceneDescription d;
+    d.material.builtin = "grates";
+    d.material.builtin_size = kSize;
+    d.mesh = "torus";
+    d.width = 160;
+    d.height = 120;
+    d.camera.pitch_deg = 15.0f;
+    const Scene scene = build_scene(d);
+    const Frame coarse = render_truth(scene, TruthScene(scene, TruthOptions{2.0f}));
+    const Frame fine = render_truth(scene, TruthScene(scene, TruthOptions{6.0f}));
+    int compared = 0;
+    int over = 0;
+    for (std::size_t i = 0; i < coarse.mask.size(); ++i) {
+        if (coarse.mask[i] > 0.0f && fine.mask[i] > 0.0f) {
+            ++compared;
+            const double du = testing::wrapped_texels(coarse.u[i], fine.u[i], kSize);
+            const double dv = testing::wrapped_texels(coarse.v[i], fine.v[i], kSize);
+            over += std::max(du, dv) > 1.0 ? 1 : 0;
+        }
+    }
+    std::printf("%d of %d pixels more than a texel apart\n", over, compared);
+    ASSERT_GT(compared, 3000);
+    EXPECT_LT(double(over) / compared, 0.005);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // BilinearPlaneCaster, which intersects that field exactly, written apart from src/truth/.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -96,6 +97,49 @@ TEST(TruthExact, OneTexelWallsAtTenDegrees) {
     EXPECT_LT(exact.mean, 0.05);
     // Coverage agrees but for float rounding where a ray grazes a wall's top.
     EXPECT_LT(exact.mismatched, exact.compared / 2000) << exact.mismatched;
+}
+
+// The built-in grates (128², the sweep's view: bench/truth_accuracy_sweep.cpp) at 15° and 5°:
+// its posts and wall ends are twisted cells, where a micro-triangle runs above the field and a
+// grazing ray can pass between the two. Keeping that micro-hit (no surface is near it for
+// Newton's method) made truth hit a wall the ray passes over: measured 118 and 49 pixels more
+// than 0.05 texel off, p99 2.51 and 4.24 texels. Passing over such chords
+// (truth_renderer.cpp, trace_primary): measured 1 and 0 pixels, p99 under 1e-4.
+TEST(TruthExact, GrazingRaysPassOverChordsAboveTheField) {
+    for (const float elevation : {15.0f, 5.0f}) {
+        SceneDescription d;
+        d.material.builtin = "grates";
+        d.material.builtin_size = kSize;
+        d.mesh = "plane";
+        d.width = 320;
+        d.height = 180;
+        d.camera.pitch_deg = elevation;
+        const Scene scene = build_scene(d);
+        const Frame f = render_truth(scene, TruthScene(scene));
+        const BilinearPlaneCaster exact(scene);
+        int compared = 0;
+        int over = 0;
+        for (int y = 0; y < d.height; ++y) {
+            for (int x = 0; x < d.width; ++x) {
+                const std::size_t i = std::size_t(y) * d.width + x;
+                const auto hit = exact.cast(pixel_ray(d, x, y));
+                if (!hit || hit->through_side || f.mask[i] == 0.0f) {
+                    continue;
+                }
+                ++compared;
+                over += std::max(wrapped_texels(f.u[i], hit->uv.x, kSize),
+                                 wrapped_texels(f.v[i], hit->uv.y, kSize)) > 0.05
+                            ? 1
+                            : 0;
+            }
+        }
+        std::printf("%g°: %d of %d pixels more than 0.05 texel off\n", double(elevation), over,
+                    compared);
+        ASSERT_GT(compared, 3000);  // measured 8155 and 3414
+        // A few pixels for rays that graze a top within float rounding (measured 1 and 0);
+        // keeping chord hits gave 118 and 49.
+        EXPECT_LE(over, 5) << elevation << "°";
+    }
 }
 
 }  // namespace

@@ -63,6 +63,9 @@ TEST(TruthScene, ResolutionFollowsTheTexelsUnderEachEdge) {
     EXPECT_EQ(edge_segments({0.0f, 0.0f}, {2.0f, 0.0f}, {64, 64}, 1.0f), 128);  // exact
     EXPECT_EQ(edge_segments({2.0f, 2.0f}, {0.0f, 0.0f}, {64, 64}, 2.0f), 256);
     EXPECT_EQ(edge_segments({0.0f, 0.0f}, {0.001f, 0.0f}, {64, 64}, 1.0f), 1);  // at least 1
+    // Off the grid: from texel coordinate 0.3 to 10.7 the points are the grid values between,
+    // 0.5, 1, ..., 10.5 at two per texel (21), so 22 segments where an even spacing needed 21.
+    EXPECT_EQ(edge_segments({0.3f / 64, 0.0f}, {10.7f / 64, 0.1f / 64}, {64, 64}, 2.0f), 22);
     const Scene scene = constant_height_scene(small("plane"), 1.0f);
     const TruthScene one(scene, TruthOptions{1.0f});
     EXPECT_EQ(one.triangle_count(), 2 * 128 * 128);  // exact: integers

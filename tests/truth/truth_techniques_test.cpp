@@ -156,8 +156,10 @@ TEST(TruthTechniques, TilingThatDiffersPerAxisKeepsTheExactHits) {
 // where maxmip, exact on the bilinear field, hit them. The rows' points now sit on the texel
 // grid there (truth/micro_mesh.cpp), and a tiling that differs per axis is measured as well as
 // a uniform one. The share of pixels more than a texel apart (64² grates, 15°, 320×180) under
-// 1,4 and 4,1 against 2,2's: before 2.05 % and 2.19 % against 1.05 %; now printed below. What
-// 2,2 keeps is rays that skim a wall's top within the chord's sag, at any tiling.
+// 1,4 and 4,1 against 2,2's: before 2.05 % and 2.19 % against 1.05 %; with the rows on the
+// grid 0.01 % and 0.76 %; since truth also passes over the chords that grazing rays skim
+// (docs/truth.md, "Passing over chords": 2,2's 1.05 % were those) 0.01 % and 0.01 % against
+// 0.00 %.
 double share_over_a_texel(glm::vec2 tiling) {
     SceneDescription d = plane_view(30.0f, 15.0f);
     d.width = 320;
