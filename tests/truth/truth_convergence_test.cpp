@@ -52,10 +52,11 @@ TEST(TruthConvergence, DoublingTheDensityMovesHitsByLittle) {
     EXPECT_LT(p99, 0.02);
 }
 
-// One-texel walls on a curved mesh whose base quads do not span whole texels (the torus: 24 x 12
-// quads over 64 x 32 texels per tile), at a grazing 15°. The micro-vertices must sit on the
-// texel grid, the edges' points included (micro_mesh.cpp, edge_point), or the rows run between
-// the texel centres, cut the walls' tops and let rays through that a finer mesh stops:
+// One-texel walls on a curved mesh whose base quads do not span whole texels (the torus: 64 x 20
+// quads, each 6 x 6.4 texels of the 64² material), at a grazing 15°. The micro-vertices must
+// sit on the texel grid, the edges' points included (micro_mesh.cpp, edge_point), or the rows
+// run between the texel centres, cut the walls' tops and let rays through that a finer mesh
+// stops:
 // with evenly spaced edge points 1.7 % of the pixels were more than a texel apart between
 // densities 2 and 6 (77 of 4440; 64 before rays passed over chords), on the grid 0.09 %
 // (4 of 4456).
