@@ -1,6 +1,7 @@
 #include "truth/exact_hit.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/glsl_compat.hpp"
 
@@ -45,52 +46,86 @@ HeightSample bilinear_height(const Texture2D& texture, glm::dvec2 uv) {
     return {bottom + (top - bottom) * ay, glm::dvec2(d_dx * level.width, d_dy * level.height)};
 }
 
+// The base triangle's interpolants, everything linear in the weights (w1, w2) on corners b and
+// c: the value at a plus the edges.
+struct BaseInterpolants {
+    glm::dvec3 p0, p1, p2;     // position
+    glm::dvec3 n0, n1, n2;     // normal, not unit
+    glm::dvec2 uv0, uv1, uv2;  // uv
+    double k0, k1, k2;         // shell depth, world units: uv_scale * depth_scale
+
+    BaseInterpolants(const Varyings& a, const Varyings& b, const Varyings& c, double depth_scale)
+        : p0(a.world_position),
+          p1(glm::dvec3(b.world_position) - p0),
+          p2(glm::dvec3(c.world_position) - p0),
+          n0(a.normal),
+          n1(glm::dvec3(b.normal) - n0),
+          n2(glm::dvec3(c.normal) - n0),
+          uv0(a.uv),
+          uv1(glm::dvec2(b.uv) - uv0),
+          uv2(glm::dvec2(c.uv) - uv0),
+          k0(double(a.uv_scale) * depth_scale),
+          k1(double(b.uv_scale) * depth_scale - k0),
+          k2(double(c.uv_scale) * depth_scale - k0) {}
+};
+
+// S(w) and what Newton's Jacobian needs there. `length` 0 (a degenerate normal) leaves the rest
+// unset.
+struct SurfaceSample {
+    HeightSample h;
+    double length = 0.0;  // |N(w)|
+    glm::dvec3 n{0.0};    // N / |N|
+    double k = 0.0;       // shell depth, world units
+    double below = 0.0;   // world units under the coarse surface: (1 - D) k
+    glm::dvec3 point{0.0};
+};
+
+SurfaceSample surface_at(const BaseInterpolants& b, const Texture2D& texture, double w1,
+                         double w2) {
+    SurfaceSample s;
+    const glm::dvec3 normal = b.n0 + b.n1 * w1 + b.n2 * w2;
+    s.length = glm::length(normal);
+    if (!(s.length > 0.0)) {
+        s.length = 0.0;
+        return s;
+    }
+    s.h = bilinear_height(texture, b.uv0 + b.uv1 * w1 + b.uv2 * w2);
+    s.n = normal / s.length;
+    s.k = b.k0 + b.k1 * w1 + b.k2 * w2;
+    s.below = (1.0 - s.h.d) * s.k;
+    s.point = b.p0 + b.p1 * w1 + b.p2 * w2 - s.n * s.below;
+    return s;
+}
+
 }  // namespace
 
 std::optional<SurfacePoint> exact_surface_hit(const Varyings& a, const Varyings& b,
                                               const Varyings& c, const Texture2D& texture,
                                               double depth_scale, glm::dvec3 origin,
                                               glm::dvec3 direction, const SurfacePoint& start) {
-    // Everything linear in the weights (w1, w2) on corners b and c: value at a plus edges.
-    const glm::dvec3 p0(a.world_position);
-    const glm::dvec3 p1 = glm::dvec3(b.world_position) - p0;
-    const glm::dvec3 p2 = glm::dvec3(c.world_position) - p0;
-    const glm::dvec3 n0(a.normal);
-    const glm::dvec3 n1 = glm::dvec3(b.normal) - n0;
-    const glm::dvec3 n2 = glm::dvec3(c.normal) - n0;
-    const glm::dvec2 uv0(a.uv);
-    const glm::dvec2 uv1 = glm::dvec2(b.uv) - uv0;
-    const glm::dvec2 uv2 = glm::dvec2(c.uv) - uv0;
-    const double k0 = double(a.uv_scale) * depth_scale;  // shell depth, world units
-    const double k1 = double(b.uv_scale) * depth_scale - k0;
-    const double k2 = double(c.uv_scale) * depth_scale - k0;
+    const BaseInterpolants base(a, b, c, depth_scale);
     const glm::dvec2 texels(texture.levels[0].width, texture.levels[0].height);
-    const glm::dvec2 start_uv = uv0 + uv1 * start.weights.y + uv2 * start.weights.z;
+    const glm::dvec2 start_uv = base.uv0 + base.uv1 * start.weights.y + base.uv2 * start.weights.z;
 
     double w1 = start.weights.y;
     double w2 = start.weights.z;
     double t = start.t;
     constexpr int kSteps = 8;  // quadratic convergence from a start within a chord's sag
     for (int step = 0; step < kSteps; ++step) {
-        const glm::dvec2 uv = uv0 + uv1 * w1 + uv2 * w2;
-        const HeightSample h = bilinear_height(texture, uv);
-        const glm::dvec3 normal = n0 + n1 * w1 + n2 * w2;
-        const double length = glm::length(normal);
-        if (!(length > 0.0)) {
+        const SurfaceSample s = surface_at(base, texture, w1, w2);
+        if (s.length == 0.0) {
             return std::nullopt;
         }
-        const glm::dvec3 n = normal / length;
-        const double k = k0 + k1 * w1 + k2 * w2;
-        const double below = (1.0 - h.d) * k;  // world units under the coarse surface
-        const glm::dvec3 residual = p0 + p1 * w1 + p2 * w2 - n * below - (origin + direction * t);
+        const glm::dvec3 residual = s.point - (origin + direction * t);
         // dS/dw_i = dP - dn below - n dbelow, with dn = (dN - n (n . dN)) / |N| and
         // dbelow = -(grad D . duv) k + (1 - D) dk.
         const auto ds = [&](glm::dvec3 dp, glm::dvec3 dn, glm::dvec2 duv, double dk) {
-            const glm::dvec3 dn_unit = (dn - n * glm::dot(n, dn)) / length;
-            const double dbelow = -glm::dot(h.gradient, duv) * k + (1.0 - h.d) * dk;
-            return dp - dn_unit * below - n * dbelow;
+            const glm::dvec3 dn_unit = (dn - s.n * glm::dot(s.n, dn)) / s.length;
+            const double dbelow = -glm::dot(s.h.gradient, duv) * s.k + (1.0 - s.h.d) * dk;
+            return dp - dn_unit * s.below - s.n * dbelow;
         };
-        const glm::dmat3 jacobian(ds(p1, n1, uv1, k1), ds(p2, n2, uv2, k2), -direction);
+        const glm::dmat3 jacobian(ds(base.p1, base.n1, base.uv1, base.k1),
+                                  ds(base.p2, base.n2, base.uv2, base.k2), -direction);
         if (std::fabs(glm::determinant(jacobian)) < 1e-300) {
             return std::nullopt;
         }
@@ -103,7 +138,7 @@ std::optional<SurfacePoint> exact_surface_hit(const Varyings& a, const Varyings&
         }
         if (std::fabs(delta.x) + std::fabs(delta.y) < 1e-12 &&
             std::fabs(delta.z) < 1e-12 * (1.0 + std::fabs(t))) {
-            const glm::dvec2 moved = (uv0 + uv1 * w1 + uv2 * w2 - start_uv) * texels;
+            const glm::dvec2 moved = (base.uv0 + base.uv1 * w1 + base.uv2 * w2 - start_uv) * texels;
             const double w0 = 1.0 - w1 - w2;
             constexpr double kInside = -1e-6;  // a hit on the shared edge may round across it
             if (std::fabs(moved.x) > 0.5 || std::fabs(moved.y) > 0.5 || w0 < kInside ||
@@ -116,25 +151,19 @@ std::optional<SurfacePoint> exact_surface_hit(const Varyings& a, const Varyings&
     return std::nullopt;
 }
 
-double height_above_surface(const Varyings& a, const Varyings& b, const Varyings& c,
-                            const Texture2D& texture, double depth_scale, glm::dvec3 w,
-                            glm::dvec3 point) {
-    const auto blend3 = [&](glm::vec3 x, glm::vec3 y, glm::vec3 z) {
-        return glm::dvec3(x) * w.x + glm::dvec3(y) * w.y + glm::dvec3(z) * w.z;
-    };
-    const glm::dvec3 normal = blend3(a.normal, b.normal, c.normal);
-    const double length = glm::length(normal);
-    if (!(length > 0.0)) {
+double shell_fraction_above_surface(const Varyings& a, const Varyings& b, const Varyings& c,
+                                    const Texture2D& texture, double depth_scale, glm::dvec3 w,
+                                    glm::dvec3 point) {
+    const BaseInterpolants base(a, b, c, depth_scale);
+    const double k = base.k0 + base.k1 * w.y + base.k2 * w.z;
+    if (!(k > 0.0)) {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+    const SurfaceSample s = surface_at(base, texture, w.y, w.z);
+    if (s.length == 0.0) {
         return 0.0;
     }
-    const glm::dvec3 n = normal / length;
-    const glm::dvec2 uv = glm::dvec2(a.uv) * w.x + glm::dvec2(b.uv) * w.y + glm::dvec2(c.uv) * w.z;
-    const double k =
-        (double(a.uv_scale) * w.x + double(b.uv_scale) * w.y + double(c.uv_scale) * w.z) *
-        depth_scale;
-    const glm::dvec3 surface = blend3(a.world_position, b.world_position, c.world_position) -
-                               n * ((1.0 - bilinear_height(texture, uv).d) * k);
-    return glm::dot(point - surface, n);
+    return glm::dot(point - s.point, s.n) / k;
 }
 
 }  // namespace parallax

@@ -25,18 +25,20 @@ struct SurfacePoint {
 // corners a, b, c. Nothing when Newton's method does not converge within a few steps to a
 // point within half a texel of the start and inside the triangle (a micro-hit on a chord the
 // surface does not reach, at a kink of the bilinear field): the caller keeps the micro-hit, or
-// passes over it where it lies above the surface (height_above_surface).
+// passes over it where it lies above the surface (shell_fraction_above_surface).
 std::optional<SurfacePoint> exact_surface_hit(const Varyings& a, const Varyings& b,
                                               const Varyings& c, const Texture2D& texture,
                                               double depth_scale, glm::dvec3 origin,
                                               glm::dvec3 direction, const SurfacePoint& start);
 
-// How far `point` (world units) lies outside the surface along its normal at base weights `w`:
-// (point - S(w)) . n(w), positive on the eye's side of the displaced surface. For a micro-mesh
-// hit at w it says whether the chord there runs above the surface (the ray has not reached it)
-// or below (the ray passed through it before the chord).
-double height_above_surface(const Varyings& a, const Varyings& b, const Varyings& c,
-                            const Texture2D& texture, double depth_scale, glm::dvec3 w,
-                            glm::dvec3 point);
+// How far `point` (world units) lies outside the surface along its normal at base weights `w`,
+// as a fraction of the shell's depth there: (point - S(w)) . n(w) / (uv_scale depth_scale),
+// positive on the eye's side of the displaced surface. For a micro-mesh hit at w it says
+// whether the chord there runs above the surface (the ray has not reached it) or below (the ray
+// passed through it before the chord). NaN where the shell has no depth (a sphere's pole: no
+// displacement), 0 where the interpolated normal vanishes.
+double shell_fraction_above_surface(const Varyings& a, const Varyings& b, const Varyings& c,
+                                    const Texture2D& texture, double depth_scale, glm::dvec3 w,
+                                    glm::dvec3 point);
 
 }  // namespace parallax

@@ -187,7 +187,8 @@ struct SurfaceHit {
     // A face's micro-hit with no surface near it (Newton's method found none): how far the
     // micro-hit lies outside the surface along its normal, as a fraction of the shell's depth.
     // Positive where the chord runs above the surface and the ray, between the two, may pass
-    // over (a wall's top whose cell the chord spans). NaN where the hit is refined or a wall.
+    // over (a wall's top whose cell the chord spans). NaN where the hit is refined, a wall, or
+    // where the shell has no depth.
     double unrefined_above = std::numeric_limits<double>::quiet_NaN();
 
     // A chord hit the ray may pass over: far enough above the surface that float rounding of
@@ -221,15 +222,8 @@ SurfaceHit surface_hit(const TruthScene::Impl& truth, const Scene& scene, glm::v
         hit.point = glm::vec3(glm::dvec3(eye) + glm::dvec3(direction) * exact->t);
         return hit;
     }
-    const glm::dvec3 w(hit.base.weights);
-    const double shell =
-        (double(a.uv_scale) * w.x + double(b.uv_scale) * w.y + double(c.uv_scale) * w.z) *
-        depth_scale;
-    if (shell > 0.0) {  // else no displacement (a sphere's pole): nothing to pass over
-        hit.unrefined_above =
-            height_above_surface(a, b, c, scene.texture, depth_scale, w, glm::dvec3(hit.point)) /
-            shell;
-    }
+    hit.unrefined_above = shell_fraction_above_surface(
+        a, b, c, scene.texture, depth_scale, glm::dvec3(hit.base.weights), glm::dvec3(hit.point));
     return hit;
 }
 
