@@ -16,6 +16,18 @@ namespace {
 
 constexpr int kSize = 64;
 
+// How far (texels, the larger of u and v, wrap-aware) each pixel both frames hit moved.
+std::vector<double> moved_texels(const Frame& coarse, const Frame& fine) {
+    std::vector<double> moved;
+    for (std::size_t i = 0; i < coarse.mask.size(); ++i) {
+        if (coarse.mask[i] > 0.0f && fine.mask[i] > 0.0f) {
+            moved.push_back(std::max(testing::wrapped_texels(coarse.u[i], fine.u[i], kSize),
+                                     testing::wrapped_texels(coarse.v[i], fine.v[i], kSize)));
+        }
+    }
+    return moved;
+}
+
 TEST(TruthConvergence, DoublingTheDensityMovesHitsByLittle) {
     SceneDescription d;
     d.mesh = "plane";
@@ -26,15 +38,9 @@ TEST(TruthConvergence, DoublingTheDensityMovesHitsByLittle) {
     const Scene scene = testing::height_field_scene(d, kSize, [](glm::vec2 uv) {
         return 0.5f + 0.25f * (std::sin(6.2831853f * uv.x) + std::sin(6.2831853f * uv.y));
     });
-    const Frame coarse = render_truth(scene, TruthScene(scene, TruthOptions{1.0f}));
-    const Frame fine = render_truth(scene, TruthScene(scene, TruthOptions{2.0f}));
-    std::vector<double> moved;
-    for (std::size_t i = 0; i < coarse.mask.size(); ++i) {
-        if (coarse.mask[i] > 0.0f && fine.mask[i] > 0.0f) {
-            moved.push_back(std::max(testing::wrapped_texels(coarse.u[i], fine.u[i], kSize),
-                                     testing::wrapped_texels(coarse.v[i], fine.v[i], kSize)));
-        }
-    }
+    std::vector<double> moved =
+        moved_texels(render_truth(scene, TruthScene(scene, TruthOptions{1.0f})),
+                     render_truth(scene, TruthScene(scene, TruthOptions{2.0f})));
     ASSERT_GT(moved.size(), 1500u);
     double mean = 0.0;
     for (const double m : moved) {
@@ -69,18 +75,12 @@ TEST(TruthConvergence, OneTexelWallsOnTheTorusAgreeAcrossDensities) {
     d.height = 120;
     d.camera.pitch_deg = 15.0f;
     const Scene scene = build_scene(d);
-    const Frame coarse = render_truth(scene, TruthScene(scene, TruthOptions{2.0f}));
-    const Frame fine = render_truth(scene, TruthScene(scene, TruthOptions{6.0f}));
-    int compared = 0;
-    int over = 0;
-    for (std::size_t i = 0; i < coarse.mask.size(); ++i) {
-        if (coarse.mask[i] > 0.0f && fine.mask[i] > 0.0f) {
-            ++compared;
-            const double du = testing::wrapped_texels(coarse.u[i], fine.u[i], kSize);
-            const double dv = testing::wrapped_texels(coarse.v[i], fine.v[i], kSize);
-            over += std::max(du, dv) > 1.0 ? 1 : 0;
-        }
-    }
+    const std::vector<double> moved =
+        moved_texels(render_truth(scene, TruthScene(scene, TruthOptions{2.0f})),
+                     render_truth(scene, TruthScene(scene, TruthOptions{6.0f})));
+    const int compared = int(moved.size());
+    const int over =
+        int(std::count_if(moved.begin(), moved.end(), [](double m) { return m > 1.0; }));
     std::printf("%d of %d pixels more than a texel apart\n", over, compared);
     ASSERT_GT(compared, 3000);
     EXPECT_LT(double(over) / compared, 0.005);

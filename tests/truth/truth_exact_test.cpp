@@ -37,6 +37,7 @@ struct Agreement {
     double p99 = 0.0;    // texels
     int compared = 0;    // pixels both hit
     int mismatched = 0;  // pixels exactly one of them hits
+    int over = 0;        // pixels both hit more than 0.05 texel apart
 };
 
 Agreement against_exact(const Scene& scene, const Frame& f) {
@@ -62,6 +63,7 @@ Agreement against_exact(const Scene& scene, const Frame& f) {
     a.compared = int(errors.size());
     for (const double e : errors) {
         a.mean += e / double(errors.size());
+        a.over += e > 0.05 ? 1 : 0;
     }
     std::sort(errors.begin(), errors.end());
     a.p99 = errors.empty() ? 0.0 : errors[std::size_t(0.99 * double(errors.size() - 1))];
@@ -115,30 +117,13 @@ TEST(TruthExact, GrazingRaysPassOverChordsAboveTheField) {
         d.height = 180;
         d.camera.pitch_deg = elevation;
         const Scene scene = build_scene(d);
-        const Frame f = render_truth(scene, TruthScene(scene));
-        const BilinearPlaneCaster exact(scene);
-        int compared = 0;
-        int over = 0;
-        for (int y = 0; y < d.height; ++y) {
-            for (int x = 0; x < d.width; ++x) {
-                const std::size_t i = std::size_t(y) * d.width + x;
-                const auto hit = exact.cast(pixel_ray(d, x, y));
-                if (!hit || hit->through_side || f.mask[i] == 0.0f) {
-                    continue;
-                }
-                ++compared;
-                over += std::max(wrapped_texels(f.u[i], hit->uv.x, kSize),
-                                 wrapped_texels(f.v[i], hit->uv.y, kSize)) > 0.05
-                            ? 1
-                            : 0;
-            }
-        }
-        std::printf("%g°: %d of %d pixels more than 0.05 texel off\n", double(elevation), over,
-                    compared);
-        ASSERT_GT(compared, 3000);  // measured 8155 and 3414
+        const Agreement a = against_exact(scene, render_truth(scene, TruthScene(scene)));
+        std::printf("%g°: %d of %d pixels more than 0.05 texel off\n", double(elevation), a.over,
+                    a.compared);
+        ASSERT_GT(a.compared, 3000);  // measured 8155 and 3414
         // A few pixels for rays that graze a top within float rounding (measured 1 and 0);
         // keeping chord hits gave 118 and 49.
-        EXPECT_LE(over, 5) << elevation << "°";
+        EXPECT_LE(a.over, 5) << elevation << "°";
     }
 }
 
