@@ -9,7 +9,7 @@
 // --material: another built-in material (bricks, cobbles, spikes). --raw FILE keeps the raw table
 // (302 MB at the default layout) in FILE, baking only when FILE does not exist, so the sweep can
 // be re-run without the bake (a dump of another material is refused). --quick measures a few
-// rows only.
+// rows only; --refit measures only the refitted SVD (and the plain one at rank 184).
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -144,6 +144,21 @@ void sweep_svd(const VdmRawTable& table, VdmQuantization q, bool uv_weighted,
     }
 }
 
+// The SVD with its no-hit entries refitted (VdmCompressOptions::refit_passes) at each rank.
+void sweep_refit(const VdmRawTable& table, VdmQuantization q, int passes,
+                 const std::vector<int>& ranks) {
+    for (int rank : ranks) {
+        const Timer timer;
+        VdmCompressOptions options{rank, 8, q};
+        options.refit_passes = passes;
+        const VdmCompressed c = compress_vdm(table, options);
+        const double wall = timer.wall_seconds();
+        const double cpu = timer.cpu_seconds();
+        print_row(std::string("SVD ") + name_of(q) + ", " + std::to_string(passes) + " refits",
+                  std::to_string(rank), measure_compression(table, c), wall, cpu);
+    }
+}
+
 void sweep_clustered(const VdmRawTable& table, const VdmCompressed& silhouette, VdmQuantization q,
                      const std::vector<std::pair<int, int>>& configs) {
     for (auto [clusters, rank] : configs) {
@@ -164,6 +179,7 @@ int run(int argc, char** argv) {
     std::string raw_path;
     std::string material = "bricks";
     bool quick = false;
+    bool refit_only = false;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--raw") == 0 && i + 1 < argc) {
             raw_path = argv[++i];
@@ -171,8 +187,11 @@ int run(int argc, char** argv) {
             material = argv[++i];
         } else if (std::strcmp(argv[i], "--quick") == 0) {
             quick = true;
+        } else if (std::strcmp(argv[i], "--refit") == 0) {
+            refit_only = true;
         } else {
-            std::fprintf(stderr, "usage: %s [--material NAME] [--raw FILE] [--quick]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--material NAME] [--raw FILE] [--quick] [--refit]\n",
+                         argv[0]);
             return 2;
         }
     }
@@ -211,12 +230,21 @@ int run(int argc, char** argv) {
                   std::int64_t(table.depth_fraction.size() + table.max_polar.size()) * 4),
               0.0, 0.0);
     using Ranks = std::vector<int>;
+    // Refits: 8 passes (the gain per pass has mostly flattened by then, vdm_compression.md), and
+    // rank 184, the most that stays under 4 MB at unorm8.
+    const Ranks refit_ranks = quick ? Ranks{64} : Ranks{32, 64, 128, 184};
+    if (refit_only) {
+        sweep_svd(table, VdmQuantization::unorm8, false, {184});
+        sweep_refit(table, VdmQuantization::unorm8, 8, refit_ranks);
+        return 0;
+    }
     const Ranks ranks = quick ? Ranks{32} : Ranks{8, 16, 32, 48, 64};
-    const Ranks unorm8_ranks = quick ? Ranks{64} : Ranks{8, 16, 32, 48, 64, 96, 128};
+    const Ranks unorm8_ranks = quick ? Ranks{64} : Ranks{8, 16, 32, 48, 64, 96, 128, 184};
     sweep_svd(table, VdmQuantization::float16, false, ranks);
     sweep_svd(table, VdmQuantization::unorm8, false, unorm8_ranks);
     sweep_svd(table, VdmQuantization::float16, true, ranks);
     sweep_svd(table, VdmQuantization::unorm8, true, unorm8_ranks);
+    sweep_refit(table, VdmQuantization::unorm8, 8, refit_ranks);
     using Configs = std::vector<std::pair<int, int>>;
     const VdmCompressed silhouette = compress_vdm(table, {4, 8});
     sweep_clustered(table, silhouette, VdmQuantization::float16,

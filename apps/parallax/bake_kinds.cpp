@@ -19,6 +19,7 @@ struct VdmFlags {
     int rank = 32;
     int silhouette_rank = 8;
     std::string quantization = "unorm8";
+    int refit_passes = 0;
 };
 
 VdmQuantization parse_quantization(const std::string& name) {
@@ -62,6 +63,11 @@ std::function<void(BakeSettings&, bool)> add_vdm_flags(CLI::App& vdm) {
         ->capture_default_str();
     vdm.add_option("--quantization", flags->quantization, "float16 or unorm8")
         ->capture_default_str();
+    vdm.add_option("--refit-passes", flags->refit_passes,
+                   "Passes that refit the no-hit entries to the factorization and factorize "
+                   "again (at most 32): less error at the hits, one more SVD each "
+                   "(docs/techniques/vdm_compression.md)")
+        ->capture_default_str();
     return [flags](BakeSettings& settings, bool to_cache) {
         if (!(flags->max_polar_deg > 0.0f && flags->max_polar_deg <= 89.0f)) {
             throw Error(fmt::format("--max-polar: expected degrees in (0, 89], got {:g}",
@@ -78,6 +84,7 @@ std::function<void(BakeSettings&, bool)> add_vdm_flags(CLI::App& vdm) {
         settings.vdm_compress.rank = flags->rank;
         settings.vdm_compress.silhouette_rank = flags->silhouette_rank;
         settings.vdm_compress.quantization = parse_quantization(flags->quantization);
+        settings.vdm_compress.refit_passes = flags->refit_passes;
         validate(bake.layout);
         // Checked before the bake, which takes a while, rather than by compress_vdm after it.
         for (const auto& [rank, flag] : {std::pair{flags->rank, "--rank"},
@@ -86,6 +93,10 @@ std::function<void(BakeSettings&, bool)> add_vdm_flags(CLI::App& vdm) {
                 throw Error(fmt::format("{}: expected a multiple of 4 in [4, {}], got {}", flag,
                                         4 * shader::MAX_VDM_GROUPS, rank));
             }
+        }
+        if (flags->refit_passes < 0 || flags->refit_passes > kMaxVdmRefitPasses) {
+            throw Error(fmt::format("--refit-passes: expected 0 to {}, got {}", kMaxVdmRefitPasses,
+                                    flags->refit_passes));
         }
         // The cache is keyed by the layout and the compression; it holds default-density bakes.
         if (to_cache && (flags->density != 1 || flags->silhouette_steps != 6)) {

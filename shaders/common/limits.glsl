@@ -17,7 +17,8 @@ const float MIN_VIEW_COSINE = 0.001f;
 // the light's position still gets finite radiance and a direction (+y there).
 const float MIN_LIGHT_DISTANCE = 0.0001f;
 // Factor layers of the VDM table (4 components each): the rank is at most 4 * MAX_VDM_GROUPS.
-const int MAX_VDM_GROUPS = 32;
+// 192: rank 184, the most under 4 MB at unorm8 (docs/techniques/vdm_compression.md), fits.
+const int MAX_VDM_GROUPS = 48;
 // Node reads of maxmip's walk down its max pyramid (techniques/maxmip.glsl): each read moves the
 // ray into the next node or changes the level, about two per cell the ray crosses where it runs
 // close above the field, so 1024 covers a run of some 500 texels (a 512² material at depth 0.05

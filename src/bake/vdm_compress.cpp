@@ -127,6 +127,10 @@ VdmCompressed compress_vdm(const VdmRawTable& table, const VdmCompressOptions& o
     check_rank(options.rank, layout.texel_count(), layout.column_count(), "--rank", "depth");
     check_rank(options.silhouette_rank, layout.texel_count(), layout.silhouette_column_count(),
                "--silhouette-rank", "max-polar");
+    if (options.refit_passes < 0 || options.refit_passes > kMaxVdmRefitPasses) {
+        throw Error("--refit-passes must be in [0, " + std::to_string(kMaxVdmRefitPasses) +
+                    "], got " + std::to_string(options.refit_passes));
+    }
 
     VdmCompressed result;
     result.layout = layout;
@@ -135,17 +139,25 @@ VdmCompressed compress_vdm(const VdmRawTable& table, const VdmCompressOptions& o
     result.quantization = options.quantization;
 
     // The filled table is read block by block (vdm_filled_rows), never stored whole.
-    if (!options.uv_weighted) {
-        store_factors(
-            vdm_svd::randomized_svd(vdm_filled_rows(table), options.rank, {.seed = kDepthSeed}),
-            result.weights, result.functions);
-    } else {
-        const Eigen::RowVectorXf w = uv_weights(layout);
-        vdm_svd::TruncatedSvd svd =
-            vdm_svd::randomized_svd(vdm_filled_rows(table, &w), options.rank, {.seed = kDepthSeed});
-        svd.functions.array().rowwise() /= w.array();
-        store_factors(svd, result.weights, result.functions);
+    const Eigen::RowVectorXf w = options.uv_weighted ? uv_weights(layout) : Eigen::RowVectorXf();
+    const Eigen::RowVectorXf* column_weights = options.uv_weighted ? &w : nullptr;
+    const auto factorize = [&](const VdmFreeEntries* free) {
+        vdm_svd::TruncatedSvd svd = vdm_svd::randomized_svd(
+            vdm_filled_rows(table, column_weights, free), options.rank, {.seed = kDepthSeed});
+        if (column_weights != nullptr) {
+            svd.functions.array().rowwise() /= w.array();
+        }
+        return svd;
+    };
+    vdm_svd::TruncatedSvd svd = factorize(nullptr);
+    if (options.refit_passes > 0) {
+        VdmFreeEntries free = vdm_free_entries(table);
+        for (int pass = 0; pass < options.refit_passes; ++pass) {
+            vdm_refit_free_entries(free, svd.weights, svd.functions);
+            svd = factorize(&free);
+        }
     }
+    store_factors(svd, result.weights, result.functions);
     const Eigen::Map<const vdm_svd::RowMatrixXf> max_polar(
         table.max_polar.data(), layout.texel_count(), layout.silhouette_column_count());
     store_factors(

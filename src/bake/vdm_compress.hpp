@@ -20,6 +20,10 @@ namespace parallax {
 // fits the same bytes.
 enum class VdmQuantization { float16, unorm8 };
 
+// Each refit is one more factorization; the gain per pass has flattened well before this
+// (docs/techniques/vdm_compression.md).
+constexpr int kMaxVdmRefitPasses = 32;
+
 struct VdmCompressOptions {
     int rank = 32;            // components of t; a multiple of 4 (one RGBA layer per 4)
     int silhouette_rank = 8;  // components of the max-polar map; a multiple of 4
@@ -30,6 +34,10 @@ struct VdmCompressOptions {
     // then minimises the squared uv error that measure_compression reports, instead of the error
     // in t, which counts steep views (little uv error per unit of t) as much as grazing ones.
     bool uv_weighted = false;
+    // Refits of the no-hit entries (vdm_refit_free_entries): after the first factorization each
+    // pass sets them to its values and factorizes again, so the components go to the hits instead
+    // of the fill. Each pass costs one more factorization.
+    int refit_passes = 0;
 };
 
 // unorm8 only: a factor's value is offset[r] + scale[r] * code / 255 (the GL unorm8 decode, then

@@ -1,6 +1,9 @@
 // The VDM table as the matrix the SVD factorizes (vdm_compress.hpp): kVdmNoHit entries filled.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "bake/vdm_compress_svd.hpp"
 #include "bake/vdm_table.hpp"
 
@@ -24,10 +27,31 @@ vdm_svd::RowMatrixXf vdm_fill_no_hits(const VdmRawTable& table);
 // Rows [first, first + count) of the same, written to `out` (count x column_count).
 void vdm_fill_no_hits(const VdmRawTable& table, int first, int count, float* out);
 
-// The filled table as the SVD reads it, computed block by block and never stored whole; each
-// column multiplied by column_weights when given (column_count entries; both must outlive the
-// result).
+// The no-hit entries as values of their own, for a fill better than the constant continuation:
+// row by row, each row's in column order.
+struct VdmFreeEntries {
+    std::vector<std::int64_t> row_start;  // texel_count + 1: row r's entries are [start, next)
+    std::vector<int> column;              // each entry's column
+    std::vector<float> value;             // its fill; empty: the constant continuation
+};
+VdmFreeEntries vdm_free_entries(const VdmRawTable& table);
+
+// One refit of the free entries (VdmCompressOptions::refit_passes): each takes the value of the
+// factorization weights * functions (texel_count x rank, rank x column_count) at its place. This
+// is the EM step of low-rank approximation with missing entries (Srebro & Jaakkola 2003,
+// "Weighted low-rank approximations", section 3): the refilled matrix costs this factorization
+// nothing at its free entries, so the best one of the same rank for it fits the hits no worse (in
+// squared error, for an exact SVD). The values are not clamped to t's range [0, 1]: measured, a
+// clamp slows the descent (spikes, rank 184, 8 passes: 0.287 texel against 0.274), and the
+// renderer reads a free entry only between a last hit and θ_max, towards which it interpolates.
+void vdm_refit_free_entries(VdmFreeEntries& entries, const Eigen::MatrixXf& weights,
+                            const Eigen::MatrixXf& functions);
+
+// The filled table as the SVD reads it, computed block by block and never stored whole; the
+// no-hit entries take free->value when given and non-empty, and each column is multiplied by
+// column_weights when given (column_count entries). All must outlive the result.
 vdm_svd::RowBlocks vdm_filled_rows(const VdmRawTable& table,
-                                   const Eigen::RowVectorXf* column_weights = nullptr);
+                                   const Eigen::RowVectorXf* column_weights = nullptr,
+                                   const VdmFreeEntries* free = nullptr);
 
 }  // namespace parallax

@@ -447,6 +447,9 @@ std::filesystem::path vdm_cache_path(std::uint64_t material_hash, const VdmLayou
     key.i32(options.silhouette_rank);
     key.u32(options.quantization == VdmQuantization::float16 ? 0u : 1u);
     key.u8(options.uv_weighted ? 1 : 0);
+    if (options.refit_passes != 0) {  // only when set: tables cached before it existed stay valid
+        key.i32(options.refit_passes);
+    }
     const std::uint64_t hash = fnv1a64(key.bytes.data(), key.bytes.size());
     return bake_cache_file(data_kind_info(DataKind::vdm), hash);
 }

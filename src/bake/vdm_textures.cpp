@@ -65,6 +65,16 @@ VdmTextures make_vdm_textures(const VdmCompressed& table, std::uint64_t material
     const VdmLayout& l = table.layout;
     const int groups = table.rank / 4;
     const int silhouette_groups = table.silhouette_rank / 4;
+    // The functions take one array layer per group and curvature sample; GL 4.5 guarantees
+    // 2048 (GL_MAX_ARRAY_TEXTURE_LAYERS), which 48 groups reach at 43 curvature samples.
+    constexpr int kGuaranteedLayers = 2048;
+    if (groups * l.curvature_count > kGuaranteedLayers) {
+        throw Error("VDM table: rank " + std::to_string(table.rank) + " at " +
+                    std::to_string(l.curvature_count) + " curvature samples needs " +
+                    std::to_string(groups * l.curvature_count) +
+                    " texture layers, more than the 2048 GL guarantees (lower --rank or "
+                    "--curvatures)");
+    }
     VdmTextures out;
     out.layout = l;
     out.rank = table.rank;

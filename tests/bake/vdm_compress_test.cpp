@@ -4,6 +4,7 @@
 // max-polar map keeps the silhouette decisions, and measure_compression reports closed forms.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,9 @@ VdmLayout small_layout() {
     return layout;
 }
 
-// t = 0.5 + the first `terms` of four smooth separable terms (texel pattern x column pattern):
-// exactly rank terms + 1, t in [0.1, 0.9], and θ_max = π/2 everywhere (every ray hits).
-VdmRawTable low_rank_table(int terms) {
+// A table of the small layout with t = depth(texel, x, y, column), x and y the texel's position
+// in [0, 1), and θ_max = π/2 everywhere (every ray hits).
+VdmRawTable table_of(const std::function<float(int, float, float, int)>& depth) {
     VdmRawTable table;
     table.layout = small_layout();
     const VdmLayout& l = table.layout;
@@ -44,19 +45,28 @@ VdmRawTable low_rank_table(int terms) {
         const float x = float(texel % l.size) / float(l.size);
         const float y = float(texel / l.size) / float(l.size);
         for (int column = 0; column < l.column_count(); ++column) {
-            const float c = float(column) / float(l.column_count());
-            float t = 0.5f;
-            const float pattern[4] = {0.15f * std::sin(6.2831853f * x) * std::cos(3.0f * c),
-                                      0.1f * std::cos(6.2831853f * y) * std::sin(9.0f * c),
-                                      0.08f * (x - 0.5f) * std::cos(17.0f * c),
-                                      0.06f * (x * y - 0.25f) * std::sin(29.0f * c + 1.0f)};
-            for (int r = 0; r < terms; ++r) {
-                t += pattern[r];
-            }
-            table.depth_fraction[std::size_t(texel) * l.column_count() + column] = t;
+            table.depth_fraction[std::size_t(texel) * l.column_count() + column] =
+                depth(texel, x, y, column);
         }
     }
     return table;
+}
+
+// t = 0.5 + the first `terms` of four smooth separable terms (texel pattern x column pattern):
+// exactly rank terms + 1, t in [0.1, 0.9].
+VdmRawTable low_rank_table(int terms) {
+    return table_of([terms](int, float x, float y, int column) {
+        const float c = float(column) / float(small_layout().column_count());
+        const float pattern[4] = {0.15f * std::sin(6.2831853f * x) * std::cos(3.0f * c),
+                                  0.1f * std::cos(6.2831853f * y) * std::sin(9.0f * c),
+                                  0.08f * (x - 0.5f) * std::cos(17.0f * c),
+                                  0.06f * (x * y - 0.25f) * std::sin(29.0f * c + 1.0f)};
+        float t = 0.5f;
+        for (int r = 0; r < terms; ++r) {
+            t += pattern[r];
+        }
+        return t;
+    });
 }
 
 // The largest |t' - t| over the table the quantizer allows, per sample, from the decoded
@@ -281,6 +291,83 @@ VdmRawTable silhouette_table() {
     return table;
 }
 
+// An exactly rank-3 table that changes steeply along θ (t = 0.5 + 0.4 x (θ_k / θ_max - 0.5) +
+// 0.1 cos(2π y) sin(φ_j)), with the polar runs of one texel in five missing from the polar sample
+// `from`, `from` + 1 or `from` + 2 on: a silhouette-like pattern, where the constant continuation
+// is far from the trend and, stopping at three places, adds three components to the matrix.
+VdmRawTable table_with_misses(int from) {
+    const VdmLayout l = small_layout();
+    return table_of([from, l](int texel, float x, float y, int column) {
+        const int k = column % l.polar_count;  // column(k, j, i) has k innermost
+        const int j = (column / l.polar_count) % l.azimuth_count;
+        if (texel % 5 == 0 && k >= from + (texel / 5) % 3) {
+            return kVdmNoHit;
+        }
+        return 0.5f + 0.4f * x * (float(k) / float(l.polar_count - 1) - 0.5f) +
+               0.1f * std::cos(6.2831853f * y) * std::sin(l.azimuth(j));
+    });
+}
+
+// The mean |t' - t| over the hits.
+double mean_hit_error(const VdmRawTable& table, const VdmCompressed& c) {
+    double sum = 0.0;
+    int hits = 0;
+    for (int texel = 0; texel < table.layout.texel_count(); ++texel) {
+        for (int column = 0; column < table.layout.column_count(); ++column) {
+            const float t =
+                table.depth_fraction[std::size_t(texel) * table.layout.column_count() + column];
+            if (t != kVdmNoHit) {
+                sum += std::abs(c.depth_fraction(texel, column) - t);
+                ++hits;
+            }
+        }
+    }
+    return sum / hits;
+}
+
+TEST(VdmCompress, RefitsCompleteALowRankTableWithMisses) {
+    // The hits are exactly rank 3, but with the constant-continuation fill the matrix is not:
+    // rank 4 misses the hits by the fill's cost. Refits set the free entries to the
+    // factorization's values, which converges towards the low-rank completion (a fifth of the
+    // texels miss in 2 to 4 of 8 polar samples).
+    const VdmRawTable table = table_with_misses(4);
+    const VdmCompressOptions plain{4, 4, VdmQuantization::float16};
+    VdmCompressOptions refitted = plain;
+    refitted.refit_passes = 16;
+    const double before = mean_hit_error(table, compress_vdm(table, plain));
+    const double after = mean_hit_error(table, compress_vdm(table, refitted));
+    // Measured: 7.2e-4 before, 2.4e-4 after 16 passes (1.8e-4 after 32: EM converges linearly,
+    // slowly where whole runs of a texel are missing; float16 alone leaves 1.2e-4).
+    EXPECT_GT(before, 5e-4);
+    EXPECT_LT(after, before / 2.5);
+}
+
+TEST(VdmCompress, RefitsDoNotRaiseTheErrorOnTheHits) {
+    // A table no rank reproduces, with misses: each refit is an EM step, which in exact arithmetic
+    // does not raise the squared error on the hits; the mean absolute error, reported here,
+    // follows it within 1 % (measured over 0, 1, 2 and 4 passes: rank 4 0.03267 to 0.03256,
+    // rank 16 0.01105 to 0.00995).
+    const VdmRawTable base = random_ish_table();
+    VdmRawTable table = table_with_misses(5);
+    for (std::size_t i = 0; i < table.depth_fraction.size(); ++i) {
+        if (table.depth_fraction[i] != kVdmNoHit) {
+            table.depth_fraction[i] = base.depth_fraction[i];
+        }
+    }
+    for (int rank : {4, 16}) {
+        double previous = 1e30;
+        for (int passes : {0, 1, 2, 4}) {
+            VdmCompressOptions options{rank, 4, VdmQuantization::float16};
+            options.refit_passes = passes;
+            const double e = mean_hit_error(table, compress_vdm(table, options));
+            SCOPED_TRACE("rank " + std::to_string(rank) + ", " + std::to_string(passes) +
+                         " passes");
+            EXPECT_LE(e, previous * 1.01);
+            previous = e;
+        }
+    }
+}
+
 TEST(VdmCompress, MaxPolarMapKeepsTheSilhouette) {
     const VdmRawTable table = silhouette_table();
     for (VdmQuantization q : {VdmQuantization::float16, VdmQuantization::unorm8}) {
@@ -422,6 +509,11 @@ TEST(VdmCompress, RejectsBadRanksNamingTheFlag) {
     expect_error(table, {260, 4}, "--rank 260 exceeds");  // 256 columns
     expect_error(table, {8, 2}, "--silhouette-rank must be a positive multiple of 4");
     expect_error(table, {8, 36}, "--silhouette-rank 36 exceeds");  // 32 silhouette columns
+    VdmCompressOptions refits{8, 4};
+    refits.refit_passes = -1;
+    expect_error(table, refits, "--refit-passes must be in [0, 32], got -1");
+    refits.refit_passes = 33;
+    expect_error(table, refits, "--refit-passes must be in [0, 32], got 33");
     VdmRawTable short_table = table;
     short_table.max_polar.pop_back();
     expect_error(short_table, {8, 4}, "its layout");

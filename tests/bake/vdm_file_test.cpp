@@ -342,6 +342,9 @@ TEST(VdmCachePath, FollowsXdgAndKeysEveryInput) {
     o = options;
     o.uv_weighted = !options.uv_weighted;
     add(kHash, layout, o);
+    o = options;
+    o.refit_passes = 8;
+    add(kHash, layout, o);
 }
 
 }  // namespace

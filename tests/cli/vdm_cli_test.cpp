@@ -101,6 +101,8 @@ TEST_F(VdmCli, BadFlagsNameTheFlag) {
         {"bake vdm --max-polar 95", "--max-polar"},
         {"bake vdm --rank 6", "--rank"},
         {"bake vdm --quantization float8", "--quantization"},
+        {"bake vdm --refit-passes 33", "--refit-passes"},
+        {"bake vdm --refit-passes -1", "--refit-passes"},
     };
     for (const Case& c : cases) {
         const CliResult r = run_cli(c.command + " --out " + (dir / "bad.vdm").string());
