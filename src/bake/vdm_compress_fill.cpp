@@ -44,12 +44,15 @@ VdmFreeEntries vdm_free_entries(const VdmRawTable& table) {
     const std::size_t columns = std::size_t(table.layout.column_count());
     VdmFreeEntries entries;
     entries.row_start.reserve(std::size_t(table.layout.texel_count()) + 1);
+    std::vector<float> filled(columns);
     for (int texel = 0; texel < table.layout.texel_count(); ++texel) {
         entries.row_start.push_back(std::int64_t(entries.column.size()));
         const float* row = table.depth_fraction.data() + std::size_t(texel) * columns;
+        vdm_fill_no_hits(table, texel, 1, filled.data());
         for (std::size_t column = 0; column < columns; ++column) {
             if (row[column] == kVdmNoHit) {
                 entries.column.push_back(int(column));
+                entries.value.push_back(filled[column]);
             }
         }
     }
@@ -59,28 +62,25 @@ VdmFreeEntries vdm_free_entries(const VdmRawTable& table) {
 
 void vdm_refit_free_entries(VdmFreeEntries& entries, const Eigen::MatrixXf& weights,
                             const Eigen::MatrixXf& functions) {
-    entries.value.resize(entries.column.size());
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, weights.rows()),
-                      [&](const tbb::blocked_range<Eigen::Index>& texels) {
-                          for (Eigen::Index texel = texels.begin(); texel < texels.end(); ++texel) {
-                              const Eigen::RowVectorXf w =
-                                  weights.row(texel);  // contiguous for the dots
-                              for (std::int64_t i = entries.row_start[std::size_t(texel)];
-                                   i < entries.row_start[std::size_t(texel) + 1]; ++i) {
-                                  entries.value[std::size_t(i)] =
-                                      w.dot(functions.col(entries.column[std::size_t(i)]));
-                              }
-                          }
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<Eigen::Index>(0, weights.rows()),
+        [&](const tbb::blocked_range<Eigen::Index>& texels) {
+            for (Eigen::Index texel = texels.begin(); texel < texels.end(); ++texel) {
+                const Eigen::RowVectorXf w = weights.row(texel);  // contiguous for the dots
+                for (std::int64_t i = entries.row_start[std::size_t(texel)];
+                     i < entries.row_start[std::size_t(texel) + 1]; ++i) {
+                    float& value = entries.value[std::size_t(i)];
+                    const float fit = w.dot(functions.col(entries.column[std::size_t(i)]));
+                    value += kVdmRefitOverRelaxation * (fit - value);
+                }
+            }
+        });
 }
 
 vdm_svd::RowBlocks vdm_filled_rows(const VdmRawTable& table,
                                    const Eigen::RowVectorXf* column_weights,
                                    const VdmFreeEntries* free) {
     const Eigen::Index columns = table.layout.column_count();
-    if (free != nullptr && free->value.empty()) {
-        free = nullptr;  // not refitted yet: the constant continuation
-    }
     return {table.layout.texel_count(), columns,
             [&table, column_weights, free, columns](Eigen::Index first, Eigen::Index count,
                                                     std::vector<float>& buffer) {

@@ -28,27 +28,35 @@ vdm_svd::RowMatrixXf vdm_fill_no_hits(const VdmRawTable& table);
 void vdm_fill_no_hits(const VdmRawTable& table, int first, int count, float* out);
 
 // The no-hit entries as values of their own, for a fill better than the constant continuation:
-// row by row, each row's in column order.
+// row by row, each row's in column order, each starting at the constant continuation.
 struct VdmFreeEntries {
     std::vector<std::int64_t> row_start;  // texel_count + 1: row r's entries are [start, next)
     std::vector<int> column;              // each entry's column
-    std::vector<float> value;             // its fill; empty: the constant continuation
+    std::vector<float> value;             // its fill
 };
 VdmFreeEntries vdm_free_entries(const VdmRawTable& table);
 
-// One refit of the free entries (VdmCompressOptions::refit_passes): each takes the value of the
-// factorization weights * functions (texel_count x rank, rank x column_count) at its place. This
-// is the EM step of low-rank approximation with missing entries (Srebro & Jaakkola 2003,
-// "Weighted low-rank approximations", section 3): the refilled matrix costs this factorization
-// nothing at its free entries, so the best one of the same rank for it fits the hits no worse (in
-// squared error, for an exact SVD). The values are not clamped to t's range [0, 1]: measured, a
-// clamp slows the descent (spikes, rank 184, 8 passes: 0.287 texel against 0.274), and the
-// renderer reads a free entry only between a last hit and θ_max, towards which it interpolates.
+// One refit of the free entries (VdmCompressOptions::refit_passes): each moves to the value of
+// the factorization weights * functions (texel_count x rank, rank x column_count) at its place,
+// and past it by the over-relaxation below. At a step of 1 this is the EM step of low-rank
+// approximation with missing entries (Srebro & Jaakkola 2003, "Weighted low-rank
+// approximations", section 3): the refilled matrix costs this factorization nothing at its free
+// entries, so the best one of the same rank for it fits the hits no worse (in squared error, for
+// an exact SVD). The values are not clamped to t's range [0, 1]: measured, a clamp slows the
+// descent (spikes, rank 184, 8 EM passes: 0.287 texel against 0.274), and the renderer reads a
+// free entry only between a last hit and θ_max, towards which it interpolates.
 void vdm_refit_free_entries(VdmFreeEntries& entries, const Eigen::MatrixXf& weights,
                             const Eigen::MatrixXf& functions);
 
+// The step of a refit as a multiple of the EM step: EM converges linearly, each free entry's
+// remaining distance shrinking by a factor λ in [0, 1) per pass (λ near 1 where the hits say
+// little about it); a step ω maps that factor to |1 - ω (1 - λ)|, which stays below 1 for ω in
+// (0, 2) and is smallest for slowly converging λ near ω = 2. Measured (spikes, rank 128): 8
+// passes at ω = 2 reach 0.3135 texel, at ω = 1 0.324; 1.8 keeps a margin from the edge at 2.
+constexpr float kVdmRefitOverRelaxation = 1.8f;
+
 // The filled table as the SVD reads it, computed block by block and never stored whole; the
-// no-hit entries take free->value when given and non-empty, and each column is multiplied by
+// no-hit entries take free->value when given, and each column is multiplied by
 // column_weights when given (column_count entries). All must outlive the result.
 vdm_svd::RowBlocks vdm_filled_rows(const VdmRawTable& table,
                                    const Eigen::RowVectorXf* column_weights = nullptr,

@@ -336,17 +336,17 @@ TEST(VdmCompress, RefitsCompleteALowRankTableWithMisses) {
     refitted.refit_passes = 16;
     const double before = mean_hit_error(table, compress_vdm(table, plain));
     const double after = mean_hit_error(table, compress_vdm(table, refitted));
-    // Measured: 7.2e-4 before, 2.4e-4 after 16 passes (1.8e-4 after 32: EM converges linearly,
+    // Measured: 7.2e-4 before, 1.9e-4 after 16 passes (1.25e-4 after 32: EM converges linearly,
     // slowly where whole runs of a texel are missing; float16 alone leaves 1.2e-4).
     EXPECT_GT(before, 5e-4);
-    EXPECT_LT(after, before / 2.5);
+    EXPECT_LT(after, before / 3.0);
 }
 
 TEST(VdmCompress, RefitsDoNotRaiseTheErrorOnTheHits) {
     // A table no rank reproduces, with misses: each refit is an EM step, which in exact arithmetic
     // does not raise the squared error on the hits; the mean absolute error, reported here,
-    // follows it within 1 % (measured over 0, 1, 2 and 4 passes: rank 4 0.03267 to 0.03256,
-    // rank 16 0.01105 to 0.00995).
+    // follows it within 1 % (measured over 0, 1, 2 and 4 passes: rank 4 0.03267 to 0.03255,
+    // rank 16 0.01105 to 0.00994).
     const VdmRawTable base = random_ish_table();
     VdmRawTable table = table_with_misses(5);
     for (std::size_t i = 0; i < table.depth_fraction.size(); ++i) {
