@@ -5,15 +5,18 @@
 // several silhouette ranks. Prints Markdown tables.
 //
 //   parallax_vdm_compression_sweep [--material NAME] [--raw FILE] [--quick]
+//                                  [--refit [--passes N] [--rank R]]
 //
 // --material: another built-in material (bricks, cobbles, spikes). --raw FILE keeps the raw table
 // (302 MB at the default layout) in FILE, baking only when FILE does not exist, so the sweep can
 // be re-run without the bake (a dump of another material is refused). --quick measures a few
-// rows only; --refit measures only the refitted SVD (and the plain one at rank 184).
+// rows only; --refit measures only the SVD with its no-hit entries refitted (--passes N, default
+// 8; --rank R: at that rank only) and the plain one at rank 184 (or R).
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -180,6 +183,8 @@ int run(int argc, char** argv) {
     std::string material = "bricks";
     bool quick = false;
     bool refit_only = false;
+    int passes = 8;
+    int only_rank = 0;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--raw") == 0 && i + 1 < argc) {
             raw_path = argv[++i];
@@ -189,8 +194,14 @@ int run(int argc, char** argv) {
             quick = true;
         } else if (std::strcmp(argv[i], "--refit") == 0) {
             refit_only = true;
+        } else if (std::strcmp(argv[i], "--passes") == 0 && i + 1 < argc) {
+            passes = std::atoi(argv[++i]);
+        } else if (std::strcmp(argv[i], "--rank") == 0 && i + 1 < argc) {
+            only_rank = std::atoi(argv[++i]);
         } else {
-            std::fprintf(stderr, "usage: %s [--material NAME] [--raw FILE] [--quick] [--refit]\n",
+            std::fprintf(stderr,
+                         "usage: %s [--material NAME] [--raw FILE] [--quick] [--refit [--passes N] "
+                         "[--rank R]]\n",
                          argv[0]);
             return 2;
         }
@@ -230,12 +241,14 @@ int run(int argc, char** argv) {
                   std::int64_t(table.depth_fraction.size() + table.max_polar.size()) * 4),
               0.0, 0.0);
     using Ranks = std::vector<int>;
-    // Refits: 8 passes (the gain per pass has mostly flattened by then, vdm_compression.md), and
-    // rank 184, the most that stays under 4 MB at unorm8.
-    const Ranks refit_ranks = quick ? Ranks{64} : Ranks{32, 64, 128, 184};
+    // Refits: 8 passes unless --passes (each pass gains less than the one before,
+    // vdm_compression.md), up to rank 184, the most that stays under 4 MB at unorm8.
+    const Ranks refit_ranks = only_rank > 0 ? Ranks{only_rank}
+                              : quick       ? Ranks{64}
+                                            : Ranks{32, 64, 128, 184};
     if (refit_only) {
-        sweep_svd(table, VdmQuantization::unorm8, false, {184});
-        sweep_refit(table, VdmQuantization::unorm8, 8, refit_ranks);
+        sweep_svd(table, VdmQuantization::unorm8, false, {only_rank > 0 ? only_rank : 184});
+        sweep_refit(table, VdmQuantization::unorm8, passes, refit_ranks);
         return 0;
     }
     const Ranks ranks = quick ? Ranks{32} : Ranks{8, 16, 32, 48, 64};
