@@ -130,36 +130,38 @@ const char* name_of(VdmQuantization q) {
     return q == VdmQuantization::float16 ? "float16" : "unorm8";
 }
 
-// compress_vdm at each rank; the seconds are the compression's alone.
-void sweep_svd(const VdmRawTable& table, VdmQuantization q, bool uv_weighted,
-               const std::vector<int>& ranks, int silhouette_rank = 8,
-               bool name_silhouette = false) {
+// compress_vdm with `options` at each rank, a row named `scheme` each; the seconds are the
+// compression's alone.
+void sweep_ranks(const VdmRawTable& table, VdmCompressOptions options, const std::string& scheme,
+                 const std::vector<int>& ranks) {
     for (int rank : ranks) {
+        options.rank = rank;
         const Timer timer;
-        const VdmCompressed c = compress_vdm(table, {rank, silhouette_rank, q, uv_weighted});
+        const VdmCompressed c = compress_vdm(table, options);
         const double wall = timer.wall_seconds();
         const double cpu = timer.cpu_seconds();
-        std::string scheme = std::string(uv_weighted ? "uv-weighted SVD " : "SVD ") + name_of(q);
-        if (name_silhouette) {
-            scheme += ", silhouette rank " + std::to_string(silhouette_rank);
-        }
         print_row(scheme, std::to_string(rank), measure_compression(table, c), wall, cpu);
     }
 }
 
-// The SVD with its no-hit entries refitted (VdmCompressOptions::refit_passes) at each rank.
+void sweep_svd(const VdmRawTable& table, VdmQuantization q, bool uv_weighted,
+               const std::vector<int>& ranks, int silhouette_rank = 8,
+               bool name_silhouette = false) {
+    std::string scheme = std::string(uv_weighted ? "uv-weighted SVD " : "SVD ") + name_of(q);
+    if (name_silhouette) {
+        scheme += ", silhouette rank " + std::to_string(silhouette_rank);
+    }
+    sweep_ranks(table, {0, silhouette_rank, q, uv_weighted}, scheme, ranks);
+}
+
+// The SVD with its no-hit entries refitted (VdmCompressOptions::refit_passes).
 void sweep_refit(const VdmRawTable& table, VdmQuantization q, int passes,
                  const std::vector<int>& ranks) {
-    for (int rank : ranks) {
-        const Timer timer;
-        VdmCompressOptions options{rank, 8, q};
-        options.refit_passes = passes;
-        const VdmCompressed c = compress_vdm(table, options);
-        const double wall = timer.wall_seconds();
-        const double cpu = timer.cpu_seconds();
-        print_row(std::string("SVD ") + name_of(q) + ", " + std::to_string(passes) + " refits",
-                  std::to_string(rank), measure_compression(table, c), wall, cpu);
-    }
+    VdmCompressOptions options{0, 8, q};
+    options.refit_passes = passes;
+    sweep_ranks(table, options,
+                std::string("SVD ") + name_of(q) + ", " + std::to_string(passes) + " refits",
+                ranks);
 }
 
 void sweep_clustered(const VdmRawTable& table, const VdmCompressed& silhouette, VdmQuantization q,

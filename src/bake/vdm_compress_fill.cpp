@@ -1,5 +1,7 @@
 #include "bake/vdm_compress_fill.hpp"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -85,8 +87,12 @@ vdm_svd::RowBlocks vdm_filled_rows(const VdmRawTable& table,
             [&table, column_weights, free, columns](Eigen::Index first, Eigen::Index count,
                                                     std::vector<float>& buffer) {
                 buffer.resize(std::size_t(count * columns));
-                vdm_fill_no_hits(table, int(first), int(count), buffer.data());
-                if (free != nullptr) {
+                if (free == nullptr) {
+                    vdm_fill_no_hits(table, int(first), int(count), buffer.data());
+                } else {
+                    // The free values cover every no-hit entry: the raw rows, then those.
+                    std::copy_n(table.depth_fraction.data() + std::size_t(first * columns),
+                                buffer.size(), buffer.data());
                     for (Eigen::Index row = 0; row < count; ++row) {
                         float* filled = buffer.data() + std::size_t(row * columns);
                         for (std::int64_t i = free->row_start[std::size_t(first + row)];

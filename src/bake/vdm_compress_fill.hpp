@@ -51,8 +51,9 @@ void vdm_refit_free_entries(VdmFreeEntries& entries, const Eigen::MatrixXf& weig
 // The step of a refit as a multiple of the EM step: EM converges linearly, each free entry's
 // remaining distance shrinking by a factor λ in [0, 1) per pass (λ near 1 where the hits say
 // little about it); a step ω maps that factor to |1 - ω (1 - λ)|, which stays below 1 for ω in
-// (0, 2) and is smallest for slowly converging λ near ω = 2. Measured (spikes, rank 128): 8
-// passes at ω = 2 reach 0.3135 texel, at ω = 1 0.324; 1.8 keeps a margin from the edge at 2.
+// (0, 2) and is smallest for slowly converging λ near ω = 2. Measured (spikes, rank 128, 8
+// passes): ω = 1 0.3263 texel, ω = 1.8 0.3149, ω = 2 0.3135 (the last in float, outside this
+// code); 1.8 keeps a margin from the edge at 2.
 constexpr float kVdmRefitOverRelaxation = 1.8f;
 
 // The filled table as the SVD reads it, computed block by block and never stored whole; the
