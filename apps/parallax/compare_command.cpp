@@ -49,7 +49,8 @@ struct CompareFlags {
     std::string out_dir = "compare";
     std::string backend = "cpu";
     std::string truth_spp;
-    std::vector<CLI::Option*> options;  // to tell which flags were given
+    std::array<std::string, kDataKindCount> table_files;  // --<kind>-table FILE by DataKind
+    std::vector<CLI::Option*> options;                    // to tell which flags were given
 
     bool has(const std::string& name) const {
         return std::any_of(options.begin(), options.end(), [&](const CLI::Option* o) {
@@ -227,6 +228,9 @@ SweepSpec describe(const CompareFlags& f) {
     s.backend = parse_backend(f.backend);
     if (f.has("--truth-spp"))
         s.truth_spp = parse_truth_spp(f.truth_spp);
+    for (std::size_t k = 0; k < f.table_files.size(); ++k) {
+        s.table_files[k] = f.table_files[k];
+    }
     validate(s);
     return s;
 }
@@ -394,6 +398,17 @@ Action add_compare_command(CLI::App& app) {
     add_truth_spp_flag(*compare, flags->truth_spp,
                        defaults([](const SweepSpec& s) { return std::to_string(s.truth_spp); }));
     flags->options.push_back(compare->get_option("--truth-spp"));
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        compare->add_option(
+            fmt::format("--{}-table", kind.name), flags->table_files[std::size_t(kind.id)],
+            fmt::format("{}: table file from `parallax bake {}` to measure instead of the "
+                        "cache's, for the one material measured, at compare's --material-size "
+                        "(an error names what does not match; default: the cache's, baked on "
+                        "the first run)",
+                        kind.id == DataKind::horizon ? std::string("--shadow-methods horizon")
+                                                     : technique_names_reading(kind.id),
+                        kind.name));
+    }
     flags->app = compare;
     return [flags] {
         const SweepSpec spec = describe(*flags);

@@ -21,13 +21,7 @@ std::string table_flag(const DataKindInfo& kind) {
 
 // "vdm": the techniques that read data kind `k`; "--shadows horizon" for the horizon map.
 std::string readers_of(DataKind k) {
-    std::string names;
-    for (const TechniqueInfo& t : all_techniques()) {
-        if (t.reads(k)) {
-            names += (names.empty() ? "" : ", ") + std::string(t.name);
-        }
-    }
-    return k == DataKind::horizon ? "--shadows horizon" : names;
+    return k == DataKind::horizon ? "--shadows horizon" : technique_names_reading(k);
 }
 
 // The --shadows methods: every registry row's own ("march", "vdm", "rays"), each once, in

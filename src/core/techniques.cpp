@@ -50,6 +50,16 @@ std::string technique_names() {
     return names;
 }
 
+std::string technique_names_reading(DataKind k) {
+    std::string names;
+    for (const TechniqueInfo& info : all_techniques()) {
+        if (info.reads(k)) {
+            names += (names.empty() ? "" : ", ") + std::string(info.name);
+        }
+    }
+    return names;
+}
+
 Technique technique_from_name(std::string_view name) {
     for (const TechniqueInfo& info : all_techniques()) {
         if (name == info.name) {

@@ -90,5 +90,7 @@ const TechniqueInfo& technique_info(Technique t);
 Technique technique_from_name(std::string_view name);
 // "none, bump, parallax, ..." for error and help messages.
 std::string technique_names();
+// "cone, relaxed-cone": the techniques that read data kind `k`, for messages.
+std::string technique_names_reading(DataKind k);
 
 }  // namespace parallax

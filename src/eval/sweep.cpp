@@ -360,6 +360,49 @@ SweepSpec full_sweep() {
     return s;
 }
 
+namespace {
+
+// A table file holds one material's baked data and is read for every view, so the sweep must
+// measure that material alone, and some variant must read the table: a technique that reads
+// its kind, or for the horizon map the horizon shadows.
+void check_table_files(const SweepSpec& s) {
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        const std::filesystem::path& file = s.table_files[std::size_t(kind.id)];
+        if (file.empty()) {
+            continue;
+        }
+        const std::string flag = fmt::format("--{}-table", kind.name);
+        if (!std::filesystem::is_regular_file(file)) {
+            throw Error(fmt::format("{}: no such file '{}'", flag, file.string()));
+        }
+        const std::vector<SweepMaterial> materials = sweep_materials(s);
+        if (materials.size() != 1) {
+            std::vector<std::string> names;
+            for (const SweepMaterial& m : materials) {
+                names.push_back(m.name);
+            }
+            throw Error(fmt::format(
+                "{}: a table holds one material's data, and the sweep measures {} ({}): name "
+                "its material alone with --materials or --material",
+                flag, materials.size(), fmt::join(names, ", ")));
+        }
+        const bool read =
+            kind.id == DataKind::horizon
+                ? std::find(s.shadow_methods.begin(), s.shadow_methods.end(),
+                            ShadowMethod::horizon) != s.shadow_methods.end()
+                : std::any_of(s.techniques.begin(), s.techniques.end(),
+                              [&](Technique t) { return technique_info(t).reads(kind.id); });
+        if (!read) {
+            throw Error(fmt::format("{}: no variant of the sweep reads it (it is read by {})", flag,
+                                    kind.id == DataKind::horizon
+                                        ? std::string("--shadow-methods horizon")
+                                        : technique_names_reading(kind.id)));
+        }
+    }
+}
+
+}  // namespace
+
 void validate(const SweepSpec& s) {
     if (s.techniques.empty()) {
         throw Error("--techniques: the sweep needs at least one technique (one of: " +
@@ -444,6 +487,7 @@ void validate(const SweepSpec& s) {
         throw Error(fmt::format("--animation-frames: expected an integer in [0, {}], got {}",
                                 kMaxAnimationFrames, s.animation_frames));
     }
+    check_table_files(s);
     // Size, depth scale and material size: the scene's own checks, which name the same flags.
     for (const SweepMaterial& m : sweep_materials(s)) {
         parallax::validate(view_description(s, m, s.meshes[0], s.elevations[0]));
@@ -456,6 +500,18 @@ nlohmann::json material_files_json(const SweepSpec& s) {
     nlohmann::json files = nlohmann::json::array();
     for (const MaterialSource& m : s.material_files) {
         files.push_back(material_file_json(m));
+    }
+    return files;
+}
+
+// The table files given, by kind name: {"vdm": "bricks.vdm"}.
+nlohmann::json table_files_json(const SweepSpec& s) {
+    nlohmann::json files = nlohmann::json::object();
+    for (const DataKindInfo& kind : all_data_kinds()) {
+        const std::filesystem::path& file = s.table_files[std::size_t(kind.id)];
+        if (!file.empty()) {
+            files[kind.name] = file.string();
+        }
     }
     return files;
 }
@@ -486,6 +542,7 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
         {"animation_size", {s.animation_width, s.animation_height}},
         {"backend", backend_name(s.backend)},
         {"truth_spp", s.truth_spp},
+        {"table_files", table_files_json(s)},
         {"vdm_table",
          {{"size", s.vdm_layout.size},
           {"polar_count", s.vdm_layout.polar_count},
@@ -494,7 +551,11 @@ nlohmann::json sweep_to_json(const SweepSpec& s) {
           {"max_polar_degrees", s.vdm_layout.max_polar * 180.0 / std::numbers::pi},
           {"max_curvature", s.vdm_layout.max_curvature},
           {"rank", s.vdm_compress.rank},
-          {"silhouette_rank", s.vdm_compress.silhouette_rank}}}};
+          {"silhouette_rank", s.vdm_compress.silhouette_rank},
+          {"refit_passes", s.vdm_compress.refit_passes}}}};
+    if (!s.table_files[std::size_t(DataKind::vdm)].empty()) {
+        json.erase("vdm_table");  // the file's own layout and compression were read
+    }
     for (const ParameterAxis& axis : parameter_axes()) {
         json[axis.name] = values_of(s, axis);
     }
@@ -601,6 +662,7 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
     BakeSettings bake;
     bake.vdm_bake.layout = spec.vdm_layout;
     bake.vdm_compress = spec.vdm_compress;
+    bake.table_files = spec.table_files;
     bake.log = nullptr;  // the sweep's own progress line is showing
     FrameRenderer renderer(spec.backend, {}, bake);
     const std::filesystem::path image_dir = report_dir / "images";

@@ -5,6 +5,7 @@
 // src/eval/report.hpp turns the rows into results.csv, results.json and an HTML report.
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -16,6 +17,7 @@
 #include "bake/vdm_compress.hpp"
 #include "bake/vdm_table.hpp"
 #include "core/backend.hpp"
+#include "core/data_kinds.hpp"
 #include "core/height_lod.hpp"
 #include "core/scene.hpp"
 #include "core/technique_parameters.hpp"
@@ -65,6 +67,11 @@ struct SweepSpec {
     // the sweep's depth scale, and this compression.
     VdmLayout vdm_layout;
     VdmCompressOptions vdm_compress;
+    // By DataKind (compare --<kind>-table FILE): a table from `parallax bake <kind>` to read
+    // instead of the cache's, for the sweep's one material (a table holds one material's data,
+    // at its size and the sweep's depth scale); empty: the cache's. Where the vdm file is
+    // given, vdm_layout and vdm_compress are not used: the file's own are.
+    std::array<std::filesystem::path, kDataKindCount> table_files;
 };
 
 // One material of the sweep: its name in the rows, the report and the image files, and where
