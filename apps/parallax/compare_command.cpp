@@ -400,14 +400,12 @@ Action add_compare_command(CLI::App& app) {
     flags->options.push_back(compare->get_option("--truth-spp"));
     for (const DataKindInfo& kind : all_data_kinds()) {
         compare->add_option(
-            fmt::format("--{}-table", kind.name), flags->table_files[std::size_t(kind.id)],
+            table_flag(kind), flags->table_files[std::size_t(kind.id)],
             fmt::format("{}: table file from `parallax bake {}` to measure instead of the "
                         "cache's, for the one material measured, at compare's --material-size "
                         "(an error names what does not match; default: the cache's, baked on "
                         "the first run)",
-                        kind.id == DataKind::horizon ? std::string("--shadow-methods horizon")
-                                                     : technique_names_reading(kind.id),
-                        kind.name));
+                        sweep_readers_of(kind.id), kind.name));
     }
     flags->app = compare;
     return [flags] {

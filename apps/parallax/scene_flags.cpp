@@ -15,10 +15,6 @@ namespace parallax::cli {
 
 namespace {
 
-std::string table_flag(const DataKindInfo& kind) {
-    return std::string("--") + kind.name + "-table";
-}
-
 // "vdm": the techniques that read data kind `k`; "--shadows horizon" for the horizon map.
 std::string readers_of(DataKind k) {
     return k == DataKind::horizon ? "--shadows horizon" : technique_names_reading(k);

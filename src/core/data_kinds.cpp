@@ -53,6 +53,10 @@ std::string data_kind_names() {
     return names;
 }
 
+std::string table_flag(const DataKindInfo& kind) {
+    return std::string("--") + kind.name + "-table";
+}
+
 DataKind data_kind_from_name(std::string_view name) {
     for (const DataKindInfo& info : kDataKinds) {
         if (name == info.name) {

@@ -47,5 +47,7 @@ const DataKindInfo& data_kind_info(DataKind k);
 DataKind data_kind_from_name(std::string_view name);
 // "vdm, ..." for error and help messages.
 std::string data_kind_names();
+// "--vdm-table": the flag that names a table file of the kind (render, view, compare).
+std::string table_flag(const DataKindInfo& kind);
 
 }  // namespace parallax

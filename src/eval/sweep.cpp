@@ -146,6 +146,17 @@ void set_variant(SceneDescription& d, const SweepVariant& v) {
     d.height_lod = v.height_lod;
 }
 
+// The baked data kinds the variants read (scene_data_kinds of each).
+DataKinds variants_data_kinds(const std::vector<SweepVariant>& variants) {
+    DataKinds kinds = 0;
+    for (const SweepVariant& v : variants) {
+        SceneDescription d;
+        set_variant(d, v);
+        kinds |= scene_data_kinds(d);
+    }
+    return kinds;
+}
+
 // "bricks_sphere_e15": the prefix of every image of one view.
 // A several-shape mesh's name ("plane+sphere@0:0:0:0.5") and a material file's stem may have
 // characters that a file name or a relative link should not: all but letters, digits, '.', '_'
@@ -360,22 +371,30 @@ SweepSpec full_sweep() {
     return s;
 }
 
+std::string sweep_readers_of(DataKind k) {
+    return k == DataKind::horizon ? "--shadow-methods horizon" : technique_names_reading(k);
+}
+
 namespace {
 
 // A table file holds one material's baked data and is read for every view, so the sweep must
-// measure that material alone, and some variant must read the table: a technique that reads
-// its kind, or for the horizon map the horizon shadows.
+// measure that material alone, and some variant must read the table (scene_data_kinds).
 void check_table_files(const SweepSpec& s) {
+    if (std::all_of(s.table_files.begin(), s.table_files.end(),
+                    [](const std::filesystem::path& file) { return file.empty(); })) {
+        return;
+    }
+    const std::vector<SweepMaterial> materials = sweep_materials(s);
+    const DataKinds read = variants_data_kinds(sweep_variants(s));
     for (const DataKindInfo& kind : all_data_kinds()) {
         const std::filesystem::path& file = s.table_files[std::size_t(kind.id)];
         if (file.empty()) {
             continue;
         }
-        const std::string flag = fmt::format("--{}-table", kind.name);
+        const std::string flag = table_flag(kind);
         if (!std::filesystem::is_regular_file(file)) {
             throw Error(fmt::format("{}: no such file '{}'", flag, file.string()));
         }
-        const std::vector<SweepMaterial> materials = sweep_materials(s);
         if (materials.size() != 1) {
             std::vector<std::string> names;
             for (const SweepMaterial& m : materials) {
@@ -386,17 +405,9 @@ void check_table_files(const SweepSpec& s) {
                 "its material alone with --materials or --material",
                 flag, materials.size(), fmt::join(names, ", ")));
         }
-        const bool read =
-            kind.id == DataKind::horizon
-                ? std::find(s.shadow_methods.begin(), s.shadow_methods.end(),
-                            ShadowMethod::horizon) != s.shadow_methods.end()
-                : std::any_of(s.techniques.begin(), s.techniques.end(),
-                              [&](Technique t) { return technique_info(t).reads(kind.id); });
-        if (!read) {
+        if ((read & data_kind_bit(kind.id)) == 0) {
             throw Error(fmt::format("{}: no variant of the sweep reads it (it is read by {})", flag,
-                                    kind.id == DataKind::horizon
-                                        ? std::string("--shadow-methods horizon")
-                                        : technique_names_reading(kind.id)));
+                                    sweep_readers_of(kind.id)));
         }
     }
 }
@@ -680,12 +691,7 @@ SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& report
     SweepResult result;
     result.renderer = renderer.describe();
     result.showcase = materials[0].name + "/" + spec.meshes[0] + " " + degrees(kShowcaseElevation);
-    DataKinds baked_kinds = 0;  // of every variant: attached once per surface
-    for (const SweepVariant& v : variants) {
-        SceneDescription d;
-        set_variant(d, v);
-        baked_kinds |= scene_data_kinds(d);
-    }
+    const DataKinds baked_kinds = variants_data_kinds(variants);  // attached once per surface
     const bool any_shadows = std::any_of(variants.begin(), variants.end(),
                                          [](const SweepVariant& v) { return v.shadows; });
     for (const SweepMaterial& material : materials) {

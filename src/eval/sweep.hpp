@@ -83,6 +83,10 @@ struct SweepMaterial {
 // The built-in materials, then the files, in order.
 std::vector<SweepMaterial> sweep_materials(const SweepSpec& spec);
 
+// What in a sweep reads data kind `k`, for messages: "cone" (its techniques), or
+// "--shadow-methods horizon" for the horizon map.
+std::string sweep_readers_of(DataKind k);
+
 // Small enough for CI and the README's main job (docs/compare.md has its measured time).
 SweepSpec quick_sweep();
 // The sweep: every material and mesh, the full parameter ranges.

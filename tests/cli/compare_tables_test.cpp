@@ -97,8 +97,9 @@ TEST(CompareTables, NeedsOneMaterialAndAVariantThatReadsIt) {
                            "measures 2 (grates, bricks)"),
               std::string::npos)
         << two.err;
-    const CliResult unread =
-        run_cli(kTiny + "--techniques pom --materials grates --cone-table " + table.string() + out);
+    // vdm reads a table, but not a cone map.
+    const CliResult unread = run_cli(
+        kTiny + "--techniques pom,vdm --materials grates --cone-table " + table.string() + out);
     EXPECT_EQ(unread.exit_code, 1);
     EXPECT_NE(unread.err.find("--cone-table: no variant of the sweep reads it (it is read by "
                               "cone)"),
